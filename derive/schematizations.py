@@ -106,4 +106,5 @@ def get_schematization(name: str) -> Schematization:
     try:
         return SCHEMATIZATIONS[name]
     except KeyError:
-        raise KeyError(f"unknown schematization {name!r}; known: {sorted(SCHEMATIZATIONS)}") from None
+        known = sorted(SCHEMATIZATIONS)
+        raise KeyError(f"unknown schematization {name!r}; known: {known}") from None

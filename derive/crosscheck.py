@@ -1,0 +1,32 @@
+"""Symbolic cross-check: Lagrange (App. III) and displacement method (App. II) must agree exactly."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from derive import displacement, lagrange
+from derive.kinematics import JOINT_KINDS, PONTOON_KINDS
+from derive.schematizations import Schematization
+
+
+def differences(schematization: Schematization) -> dict[str, sp.Matrix]:
+    """{element/matrix: Lagrange minus displacement method}, expanded; all zero when correct."""
+    out = {}
+    for kind in PONTOON_KINDS:
+        a, b = lagrange.pontoon_element(kind), displacement.pontoon_element(kind)
+        for what in a:
+            out[f"pontoon_{kind}_{what}"] = sp.expand(a[what] - b[what])
+    for left, right in JOINT_KINDS:
+        a = lagrange.joint_element(schematization, left, right)
+        b = displacement.joint_element(schematization, left, right)
+        for what in a:
+            out[f"joint_{left}_{right}_{what}"] = sp.expand(a[what] - b[what])
+    return out
+
+
+def assert_derivations_agree(schematization: Schematization) -> None:
+    """Raise ``AssertionError`` naming the first element whose two derivations differ."""
+    for name, diff in differences(schematization).items():
+        if not diff.is_zero_matrix:
+            raise AssertionError(f"{schematization.name}: {name} differs between Lagrange and "
+                                 f"the displacement method by {diff}")

@@ -1,0 +1,104 @@
+"""Complex eigen-analysis of the damped system (thesis §6.2, eqs 6.7-6.15; matrices.m, App. V.2).
+
+State space x = [y, y']:  x' = A x,  A = [[0, I], [-M^-1 K, -M^-1 C]].  An eigenvalue lambda gives
+x = X exp(lambda t); Re(lambda) < 0 is a decaying (stable) mode. The thesis writes
+w(t) = A exp(-Re[omega] t) cos(Im[omega] t) (6.15), so omega_thesis = -lambda.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as sl
+
+from floatroad_runtime.model import Model
+
+#: |Re(lambda)| below this (relative to |lambda|) counts as undamped, not unstable
+STABILITY_TOLERANCE = 1e-9
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One mode: a complex-conjugate eigenvalue pair listed once, or a real eigenvalue.
+
+    ``lam`` is the member with Im(lambda) <= 0, so that omega_thesis = -lambda has Im >= 0 as
+    the thesis prints its omega_{0,n}. ``shape`` is the displacement part of the eigenvector
+    (2N-2 complex entries), scaled to unit maximum modulus.
+    """
+
+    lam: complex
+    shape: np.ndarray
+
+    @property
+    def omega_thesis(self) -> complex:
+        return -self.lam
+
+    @property
+    def natural_frequency(self) -> float:
+        """Undamped natural angular frequency |lambda| [rad/s]."""
+        return float(abs(self.lam))
+
+    @property
+    def freq_hz(self) -> float:
+        """Damped oscillation frequency |Im lambda| / 2 pi [Hz]."""
+        return float(abs(self.lam.imag) / (2 * np.pi))
+
+    @property
+    def period_s(self) -> float:
+        return float(np.inf if self.lam.imag == 0 else 2 * np.pi / abs(self.lam.imag))
+
+    @property
+    def damping_ratio(self) -> float:
+        """zeta = -Re(lambda) / |lambda| (NaN for a rigid-body mode with lambda = 0)."""
+        return float(-self.lam.real / abs(self.lam)) if abs(self.lam) > 0 else float("nan")
+
+    @property
+    def stable(self) -> bool:
+        return bool(self.lam.real <= STABILITY_TOLERANCE * max(abs(self.lam), 1.0))
+
+    def as_dict(self) -> dict[str, float | bool]:
+        om = self.omega_thesis
+        return {"lambda_re": self.lam.real, "lambda_im": self.lam.imag,
+                "omega_thesis_re": om.real, "omega_thesis_im": om.imag,
+                "freq_hz": self.freq_hz, "damping_ratio": self.damping_ratio,
+                "stable": self.stable}
+
+
+def state_matrix(model: Model) -> np.ndarray:
+    """A = [[0, I], [-M^-1 K, -M^-1 C]] (eq 6.3)."""
+    M, C, K = model.dense()
+    n = M.shape[0]
+    lu = sl.lu_factor(M)
+    return np.block([[np.zeros((n, n)), np.eye(n)],
+                     [-sl.lu_solve(lu, K), -sl.lu_solve(lu, C)]])
+
+
+def modes(model: Model) -> list[Mode]:
+    """All modes, sorted by damped frequency |Im lambda| then by Re lambda."""
+    lam, vec = sl.eig(state_matrix(model))
+    n = model.n_dofs
+    keep = lam.imag <= 0
+    out = []
+    for value, v in zip(lam[keep], vec[:, keep].T, strict=True):
+        shape = v[:n]
+        scale = shape[np.argmax(np.abs(shape))]
+        out.append(Mode(complex(value), shape / scale if abs(scale) > 0 else shape))
+    return sorted(out, key=lambda m: (abs(m.lam.imag), m.lam.real))
+
+
+def unstable_modes(model: Model) -> list[Mode]:
+    return [m for m in modes(model) if not m.stable]
+
+
+def format_table(mode_list: list[Mode]) -> str:
+    """A readable table of modes (both conventions)."""
+    head = (f"{'#':>3}  {'lambda [1/s]':>26}  {'omega_thesis [1/s]':>26}  {'f [Hz]':>8}  "
+            f"{'zeta [-]':>9}  stable")
+    lines = [head, "-" * len(head)]
+    for i, m in enumerate(mode_list, 1):
+        om = m.omega_thesis
+        lines.append(f"{i:>3}  {m.lam.real:>12.5g} {m.lam.imag:+12.5g}i  {om.real:>12.5g} "
+                     f"{om.imag:+12.5g}i  {m.freq_hz:>8.4f}  {m.damping_ratio:>9.4g}  "
+                     f"{'yes' if m.stable else 'NO'}")
+    return "\n".join(lines)
