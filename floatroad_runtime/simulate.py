@@ -1,0 +1,276 @@
+"""Time-domain response to traffic: one interface, three solvers (thesis §6.1, §7, §9.4).
+
+    M y'' + C y' + K y = F(t)                                                       (6.1)
+
+written for the solvers in state-space form x = [y, y'], x' = A x + [0; M^-1 F(t)] (6.3), or for
+IDAS as the residual 0 = M a + C v + K y - F(t) with a = v' algebraic. F(t) is linear in time
+between load events (an axle entering or leaving a pontoon) and jumps at them; no solver steps
+across an event.
+
+``exact``
+    modal first-order hold: A = V diag(lambda) V^-1; on every interval between grid points and
+    events the modal coordinates advance in closed form; the uniform-grid recurrence runs as a
+    linear filter per mode. Exact to round-off for this piecewise-linear load.
+``scipy``
+    ``scipy.integrate.solve_ivp`` (Radau or BDF) from event to event: an independent reference.
+``idas``
+    CasADi's IDAS on the generated model's residual, event to event (floatroad_runtime.idas).
+
+Accelerations always come from the equation of motion (eq 9.11), never from differencing.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg as sl
+import scipy.signal as ss
+from scipy.integrate import solve_ivp
+
+from floatroad_runtime.errors import InputError
+from floatroad_runtime.loads import LoadEvaluator
+from floatroad_runtime.model import Model
+from floatroad_runtime.traffic import Traffic
+
+log = logging.getLogger(__name__)
+
+METHODS = ("exact", "idas", "scipy")
+#: time after the last axle has left the road that a default simulation continues [s]
+DEFAULT_TAIL_S = 5.0
+
+
+@dataclass(frozen=True)
+class ScipySettings:
+    """``solve_ivp`` settings: ``method`` Radau or BDF, relative and absolute tolerance."""
+
+    method: str = "Radau"
+    rtol: float = 1e-10
+    atol: float = 1e-13
+
+
+@dataclass(frozen=True)
+class IdasSettings:
+    """CasADi IDAS settings: ``reltol``/``abstol`` and pass-through ``options`` for
+    ``casadi.integrator`` (e.g. ``{"max_num_steps": 100000}``)."""
+
+    reltol: float = 1e-10
+    abstol: float = 1e-13
+    options: dict = field(default_factory=dict)
+
+
+@dataclass
+class SimulationResult:
+    """Response on the output grid, plus the state at every load event.
+
+    Attributes
+    ----------
+    t : (nt,) s
+    y, v, a : (nt, n_dofs) displacements [m, rad], rates, accelerations (eq 9.11; at a grid
+        point that coincides with a load jump, the right-hand limit)
+    event_t : (ne,) s, event_y, event_v : (ne, n_dofs) states at the load events, and
+    event_a_minus, event_a_plus : one-sided accelerations there.
+    """
+
+    model: Model
+    traffic: Traffic
+    method: str
+    t: np.ndarray
+    y: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    event_t: np.ndarray
+    event_y: np.ndarray
+    event_v: np.ndarray
+    event_a_minus: np.ndarray
+    event_a_plus: np.ndarray
+    thesis_literal: bool = False
+    stats: dict = field(default_factory=dict)
+
+
+def default_t_end(model: Model, traffic: Traffic) -> float:
+    """Until the last axle has left the road, plus :data:`DEFAULT_TAIL_S`."""
+    return traffic.last_exit_time(model.road.total_length) + DEFAULT_TAIL_S
+
+
+def _grid(t_end: float, dt: float) -> np.ndarray:
+    n = int(np.ceil(t_end / dt - 1e-9))
+    return dt * np.arange(n + 1)
+
+
+def _accelerations(model: Model, F: np.ndarray, y: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """a = M^-1 (F - C v - K y) for rows of F, y, v (eq 9.11)."""
+    rhs = F - (model.C @ v.T).T - (model.K @ y.T).T
+    # M is diagonal for every schematization (no inertia coupling, III.68)
+    return rhs / model.M.diagonal()
+
+
+def _event_accelerations(model, loads, event_t, ey, ev):
+    eps = 1e-9 * max(1.0, float(np.max(np.abs(event_t)))) if event_t.size else 0.0
+    a_minus = _accelerations(model, loads(event_t - eps), ey, ev)
+    a_plus = _accelerations(model, loads(event_t + eps), ey, ev)
+    return a_minus, a_plus
+
+
+def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: float = 1e-3,
+             method: str = "exact", settings: ScipySettings | IdasSettings | None = None,
+             thesis_literal: bool = False, require_full_crossing: bool = False
+             ) -> SimulationResult:
+    """Response of ``model`` to ``traffic`` from rest at t = 0 on the grid 0, dt, ..., >= t_end.
+
+    Parameters
+    ----------
+    t_end : s, default until the last axle has left the road plus 5 s.
+    dt : output grid spacing [s].
+    method : "exact", "idas" or "scipy".
+    thesis_literal : use App. V.3's load vector with its slips (for comparisons with the thesis).
+    require_full_crossing : reject a ``t_end`` before the last axle has left the road.
+    """
+    if method not in METHODS:
+        raise InputError("method", method, f"one of {', '.join(METHODS)}")
+    if not np.isfinite(dt) or dt <= 0:
+        raise InputError("dt", dt, "a positive time step in s")
+    crossing = traffic.last_exit_time(model.road.total_length)
+    if t_end is None:
+        t_end = crossing + DEFAULT_TAIL_S
+    if not np.isfinite(t_end) or t_end <= 0:
+        raise InputError("t_end", t_end, "a positive end time in s")
+    if require_full_crossing and t_end < crossing:
+        raise InputError("t_end", t_end, f"at least the crossing time {crossing:.3f} s")
+    loads = LoadEvaluator(model, traffic, thesis_literal)
+    t = _grid(t_end, dt)
+    events = loads.events()
+    events = events[(events > 0) & (events < t[-1])]
+    log.info("simulating %s, %s: %d steps, %d load events, method %s", model.road.name,
+             traffic.label, t.size - 1, events.size, method)
+    if method == "exact":
+        y, v, ey, ev, stats = _exact(model, loads, t, events)
+    elif method == "scipy":
+        y, v, ey, ev, stats = _scipy(model, loads, t, events, settings or ScipySettings())
+    else:
+        from floatroad_runtime.idas import integrate_idas
+        y, v, ey, ev, stats = integrate_idas(model, loads, t, events, settings or IdasSettings())
+    F = loads(t)
+    if events.size:  # right-hand limits at grid points that coincide with events
+        on = np.isin(t, events)
+        F[on] = loads(t[on] + 1e-9 * max(1.0, t[-1]))
+    a = _accelerations(model, F, y, v)
+    am, ap = _event_accelerations(model, loads, events, ey, ev)
+    return SimulationResult(model, traffic, method, t, y, v, a, events, ey, ev, am, ap,
+                            thesis_literal, stats)
+
+
+# -- exact: modal first-order hold ------------------------------------------------------------
+def _phi(z: np.ndarray, h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """phi1 = int_0^h e^{lam s} ds and phi2 = int_0^h e^{lam (h-s)} s ds, z = lam h."""
+    small = np.abs(z) < 1e-3
+    zs = np.where(small, 1.0, z)
+    e = np.expm1(zs)
+    p1 = np.where(small, 1 + z / 2 + z**2 / 6 + z**3 / 24, e / zs)
+    p2 = np.where(small, 0.5 + z / 6 + z**2 / 24 + z**3 / 120, (e - zs) / zs**2)
+    return h * p1, h**2 * p2
+
+
+def modal_basis(model: Model) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(lam, V, W, weight): one member of each conjugate pair of the state matrix, its right
+    eigenvectors V (2n x m), the load projection W = (V^-1 [0; M^-1]) (m x n), pair weight."""
+    from floatroad_runtime.modal import state_matrix
+    A = state_matrix(model)
+    lam, V = sl.eig(A)
+    n = model.n_dofs
+    V_inv = np.linalg.inv(V)
+    if np.linalg.norm(V, 1) * np.linalg.norm(V_inv, 1) > 1e10:
+        raise InputError("method", "exact", "a diagonalizable model; this one has a defective "
+                         "state matrix (e.g. a rigid-body mode without foundation): use scipy")
+    W_full = V_inv[:, n:] @ np.linalg.inv(model.M.toarray())
+    tol = 1e-9 * np.max(np.abs(lam))
+    keep = lam.imag >= -tol
+    # drop the second member of (numerically) real pairs only if it is a conjugate duplicate
+    weight = np.where(np.abs(lam.imag) > tol, 2.0, 1.0)
+    return lam[keep], V[:, keep], W_full[keep], weight[keep]
+
+
+def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray):
+    lam, V, W, weight = modal_basis(model)
+    n = model.n_dofs
+    dt = t[1] - t[0]
+    knots = np.union1d(t, events)
+    h = np.diff(knots)
+    start = knots[:-1]
+    Fq1 = loads(start + h / 4)
+    Fq3 = loads(start + 3 * h / 4)
+    slope = 2 * (Fq3 - Fq1) / h[:, None]
+    F0 = Fq1 - slope * (h / 4)[:, None]
+    G0 = F0 @ W.T
+    G1 = slope @ W.T
+    z = lam[None, :] * h[:, None]
+    p1, p2 = _phi(z, h[:, None])
+    contrib = p1 * G0 + p2 * G1                                 # at each knot-interval end
+    step = np.clip(np.searchsorted(t, start, side="right") - 1, 0, t.size - 2)
+    end = knots[1:]
+    to_step_end = np.exp(lam[None, :] * (t[step + 1] - end)[:, None])
+    U = np.zeros((t.size - 1, lam.size), dtype=complex)
+    np.add.at(U, step, contrib * to_step_end)
+    pole = np.exp(lam * dt)
+    Z = np.zeros((t.size, lam.size), dtype=complex)
+    for m in range(lam.size):
+        Z[1:, m] = ss.lfilter([1.0], [1.0, -pole[m]], U[:, m], zi=[0.0])[0]
+    X = (Z * weight) @ V.T
+    X = X.real
+    # states at the events: advance from the preceding grid point through its sub-intervals
+    ez = np.zeros((events.size, lam.size), dtype=complex)
+    if events.size:
+        ev_step = np.clip(np.searchsorted(t, events, side="right") - 1, 0, t.size - 2)
+        ez = Z[ev_step] * np.exp(lam[None, :] * (events - t[ev_step])[:, None])
+        for e_i, (te, k) in enumerate(zip(events, ev_step, strict=True)):
+            sel = np.flatnonzero((step == k) & (end <= te + 1e-15))
+            ez[e_i] += (contrib[sel] * np.exp(lam[None, :] * (te - end[sel])[:, None])).sum(0)
+    EX = ((ez * weight) @ V.T).real
+    stats = {"modes": int(lam.size), "intervals": int(h.size)}
+    return X[:, :n], X[:, n:], EX[:, :n], EX[:, n:], stats
+
+
+# -- scipy reference ---------------------------------------------------------------------------
+def _scipy(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray,
+           settings: ScipySettings):
+    from floatroad_runtime.modal import state_matrix
+    if settings.method not in ("Radau", "BDF"):
+        raise InputError("scipy.method", settings.method, "Radau or BDF")
+    A = state_matrix(model)
+    n = model.n_dofs
+    Minv = np.linalg.inv(model.M.toarray())
+    bounds = np.concatenate(([t[0]], events, [t[-1]]))
+    x = np.zeros(2 * n)
+    X = np.zeros((t.size, 2 * n))
+    EX = np.zeros((events.size, 2 * n))
+    nfev = 0
+    for k in range(bounds.size - 1):
+        a, b = bounds[k], bounds[k + 1]
+        # the load is linear on (a, b): evaluate it from the interior, never at the jump
+        f_a, f_mid = loads(np.array([a + 0.25 * (b - a), a + 0.75 * (b - a)]))
+        slope = 2 * (f_mid - f_a) / (b - a)
+        f0 = f_a - slope * 0.25 * (b - a)
+
+        def rhs(time, state, f0=f0, slope=slope, a=a):
+            force = f0 + slope * (time - a)
+            return A @ state + np.concatenate([np.zeros(n), Minv @ force])
+
+        inside = (t >= a) & (t <= b) if k == bounds.size - 2 else (t >= a) & (t < b)
+        sol = solve_ivp(rhs, (a, b), x, method=settings.method, t_eval=t[inside],
+                        rtol=settings.rtol, atol=settings.atol, jac=A)
+        if not sol.success:
+            raise RuntimeError(f"solve_ivp failed on [{a}, {b}]: {sol.message}")
+        nfev += sol.nfev
+        X[inside] = sol.y.T
+        x = sol.y[:, -1] if sol.t.size and sol.t[-1] == b else _finish(rhs, a, b, x, settings, A)
+        if k < events.size:
+            EX[k] = x
+    stats = {"nfev": nfev, "intervals": int(bounds.size - 1)}
+    return X[:, :n], X[:, n:], EX[:, :n], EX[:, n:], stats
+
+
+def _finish(rhs, a, b, x, settings, A):
+    sol = solve_ivp(rhs, (a, b), x, method=settings.method, rtol=settings.rtol,
+                    atol=settings.atol, jac=A)
+    return sol.y[:, -1]

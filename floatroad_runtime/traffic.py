@@ -1,0 +1,183 @@
+"""Traffic as moving axle loads at constant speed (thesis §7, eqs 7.1-7.7; App. III.4.2.3, V.3).
+
+A vehicle is a set of downward point loads P_a at fixed offsets behind its front axle. A pass is
+one vehicle entering the road at a given time and speed, left to right (x = 0 first) or right to
+left. The instants at which an axle enters and leaves each pontoon are the load events: between
+two events the generalized load is linear in time, which the solvers exploit.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from floatroad_runtime.errors import InputError
+
+G = 9.81  # m/s^2, as in the thesis (P = m_v g, eq 7.2)
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """A vehicle: axle loads [N] and offsets behind the front axle [m]; ``length`` [m] overall."""
+
+    name: str
+    axle_loads: tuple[float, ...]
+    axle_offsets: tuple[float, ...]
+    length: float
+    description: str = ""
+
+    def __post_init__(self) -> None:
+        if len(self.axle_loads) != len(self.axle_offsets) or not self.axle_loads:
+            raise InputError(f"vehicle {self.name}.axle_loads", self.axle_loads,
+                             "one load per axle offset, at least one axle")
+        for i, p in enumerate(self.axle_loads):
+            if not np.isfinite(p) or p <= 0:
+                raise InputError(f"vehicle {self.name}.axle_loads[{i}]", p, "a positive force in N")
+        for i, o in enumerate(self.axle_offsets):
+            if not np.isfinite(o) or o < 0:
+                raise InputError(f"vehicle {self.name}.axle_offsets[{i}]", o,
+                                 "a non-negative distance behind the front axle in m")
+        if not np.isfinite(self.length) or self.length < max(self.axle_offsets):
+            raise InputError(f"vehicle {self.name}.length", self.length,
+                             "at least the distance from the front to the last axle")
+
+    @property
+    def weight(self) -> float:
+        return float(sum(self.axle_loads))
+
+    @classmethod
+    def two_axle(cls, name: str, mass_kg: float, wheelbase_m: float, length_m: float,
+                 front_share: float = 0.5, description: str = "") -> Vehicle:
+        """A two-axle vehicle of ``mass_kg`` with ``front_share`` of its weight on the front."""
+        w = mass_kg * G
+        return cls(name, (front_share * w, (1 - front_share) * w), (0.0, wheelbase_m), length_m,
+                   description)
+
+
+#: The design passenger car, §7.1 Fig. 7.1 (A.S.V.V. 2004): 1990 kg, 50/50, wheelbase 2.76 m.
+DESIGN_CAR = Vehicle.two_axle("design-car", 1990.0, 2.76, 4.74,
+                              description="design passenger car, 1990 kg, wheelbase 2.76 m (§7.1)")
+#: The field-test car, §9.3.1: BMW 520i, 1535 kg, wheelbase 2.88 m.
+FIELD_TEST_CAR = Vehicle.two_axle("field-test-car", 1535.0, 2.88, 4.84,
+                                  description="BMW 520i of the field test, 1535 kg (§9.3.1)")
+#: The prototype's emergency vehicle, App. I: 8-10 t; taken as 10 t, 40/60, wheelbase 3.5 m.
+EMERGENCY_VEHICLE = Vehicle.two_axle("emergency-vehicle", 10000.0, 3.5, 7.0, front_share=0.4,
+                                     description="emergency vehicle, 10 t (App. I: 8-10 t), "
+                                     "40/60 on axles 3.5 m apart (assumed)")
+VEHICLES = {v.name: v for v in (DESIGN_CAR, FIELD_TEST_CAR, EMERGENCY_VEHICLE)}
+
+
+def vehicle_by_name(name: str) -> Vehicle:
+    if name not in VEHICLES:
+        raise InputError("vehicle", name, f"one of {', '.join(VEHICLES)} or a [traffic.vehicles] "
+                         "definition")
+    return VEHICLES[name]
+
+
+@dataclass(frozen=True)
+class VehiclePass:
+    """One vehicle crossing: speed [m/s] > 0, entry time [s] of its front axle at the road end
+    it enters from, direction +1 (from x = 0) or -1 (from x = total length)."""
+
+    vehicle: Vehicle
+    speed: float
+    entry_time: float = 0.0
+    direction: int = 1
+
+    def __post_init__(self) -> None:
+        if not np.isfinite(self.speed) or self.speed <= 0:
+            raise InputError("speed", self.speed, "a positive speed")
+        if not np.isfinite(self.entry_time):
+            raise InputError("entry_time", self.entry_time, "a finite time in s")
+        if self.direction not in (1, -1):
+            raise InputError("direction", self.direction, "+1 (from x = 0) or -1 (from the far end)")
+
+
+@dataclass(frozen=True)
+class Axles:
+    """Flat arrays over all axles of all passes (what the solvers use)."""
+
+    loads: np.ndarray        # [N]
+    speeds: np.ndarray       # [m/s]
+    start_times: np.ndarray  # time the axle is at its entry end of the road [s]
+    directions: np.ndarray   # +1 / -1
+    vehicle_index: np.ndarray
+
+    def positions(self, t: np.ndarray, total_length: float) -> np.ndarray:
+        """x of every axle at times t: shape (len(t), n_axles); NaN before entry / after exit."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))[:, None]
+        s = self.speeds * (t - self.start_times)
+        x = np.where(self.directions > 0, s, total_length - s)
+        return np.where((s >= 0) & (s <= total_length), x, np.nan)
+
+
+@dataclass(frozen=True)
+class Traffic:
+    """Any list of vehicle passes (single vehicle, platoon, mixed traffic)."""
+
+    passes: tuple[VehiclePass, ...]
+    label: str = field(default="", compare=False)
+
+    def __post_init__(self) -> None:
+        if not self.passes:
+            raise InputError("traffic", "[]", "at least one vehicle")
+
+    @classmethod
+    def single(cls, vehicle: Vehicle, speed_kmh: float, entry_time: float = 0.0,
+               direction: int = 1) -> Traffic:
+        """One vehicle at ``speed_kmh`` (eq 7.5)."""
+        _check_speed(speed_kmh)
+        return cls((VehiclePass(vehicle, speed_kmh / 3.6, entry_time, direction),),
+                   label=f"1 x {vehicle.name} at {speed_kmh:g} km/h")
+
+    @classmethod
+    def stream(cls, vehicle: Vehicle, speed_kmh: float, spacing_m: float,
+               n_vehicles: int | None = None, t_end: float | None = None) -> Traffic:
+        """Equally spaced vehicles, front-to-front distance ``spacing_m`` (eqs 7.6-7.7): either
+        ``n_vehicles`` of them, or as many as enter before ``t_end``."""
+        _check_speed(speed_kmh)
+        if not np.isfinite(spacing_m) or spacing_m < vehicle.length:
+            raise InputError("spacing", spacing_m, f"at least the vehicle length "
+                             f"{vehicle.length:g} m of {vehicle.name}")
+        speed = speed_kmh / 3.6
+        t_md = spacing_m / speed
+        if n_vehicles is None:
+            if t_end is None:
+                raise InputError("vehicles", None, "give a number of vehicles or an end time")
+            n_vehicles = int(np.floor(t_end / t_md)) + 1
+        if n_vehicles < 1:
+            raise InputError("vehicles", n_vehicles, "a whole number >= 1")
+        passes = tuple(VehiclePass(vehicle, speed, k * t_md) for k in range(n_vehicles))
+        return cls(passes, label=f"{n_vehicles} x {vehicle.name} at {speed_kmh:g} km/h, "
+                   f"{spacing_m:g} m apart")
+
+    def axles(self) -> Axles:
+        loads, speeds, starts, dirs, owner = [], [], [], [], []
+        for k, p in enumerate(self.passes):
+            for load, offset in zip(p.vehicle.axle_loads, p.vehicle.axle_offsets, strict=True):
+                loads.append(load)
+                speeds.append(p.speed)
+                starts.append(p.entry_time + offset / p.speed)
+                dirs.append(p.direction)
+                owner.append(k)
+        return Axles(np.array(loads), np.array(speeds), np.array(starts), np.array(dirs),
+                     np.array(owner))
+
+    def events(self, boundaries: np.ndarray) -> np.ndarray:
+        """Sorted unique times at which any axle crosses a pontoon boundary (x in
+        ``boundaries``, the abutments included): the load discontinuities."""
+        ax = self.axles()
+        total = float(boundaries[-1])
+        dist = np.where(ax.directions[:, None] > 0, boundaries[None, :],
+                        total - boundaries[None, :])
+        return np.unique(ax.start_times[:, None] + dist / ax.speeds[:, None])
+
+    def last_exit_time(self, total_length: float) -> float:
+        ax = self.axles()
+        return float(np.max(ax.start_times + total_length / ax.speeds))
+
+
+def _check_speed(speed_kmh: float) -> None:
+    if isinstance(speed_kmh, bool) or not np.isfinite(speed_kmh) or speed_kmh <= 0:
+        raise InputError("speed", speed_kmh, "a positive speed in km/h")
