@@ -1,4 +1,4 @@
-"""One comfort evaluation: simulate a traffic case and summarize it against the limits (§9.1, §9.4)."""
+"""One comfort evaluation: simulate a traffic case, summarize it against the limits (§9.1, §9.4)."""
 
 from __future__ import annotations
 
@@ -12,11 +12,11 @@ from floatroad_runtime.traffic import DESIGN_CAR, Traffic, Vehicle
 DESIGN_SPEEDS_KMH = (30.0, 50.0, 80.0, 100.0, 120.0)
 
 
-def summary(result: SimulationResult, speed_kmh: float, limits: ComfortLimits | None = None
-            ) -> dict[str, float | bool]:
+def summary(result: SimulationResult, speed_kmh: float, limits: ComfortLimits | None = None,
+            ex: Extremes | None = None) -> dict[str, float | bool]:
     """The per-speed summary (the JSON of ``floatroad-sim run``)."""
     limits = limits or ComfortLimits()
-    ex: Extremes = extremes(result)
+    ex = extremes(result) if ex is None else ex
     a_lim = limits.acceleration_limit(speed_kmh)
     th_lim = limits.gradient_limit(speed_kmh)
     acc = ex.max_abs_acc if limits.whole_deck else ex.max_abs_acc_thesis

@@ -1,0 +1,56 @@
+"""``floatroad-sim run``: traffic simulation and comfort verdict per speed (the main job)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from floatroad_runtime.cli._common import DEFAULT_PRESET, add_config_arguments, config_from_args
+from floatroad_runtime.run import format_summary, run as run_speeds, settings_from_config
+from floatroad_runtime.simulate import METHODS
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("run", help="simulate traffic and check comfort (default: thesis-final, "
+                       "one design car at 30-120 km/h)",
+                       description="Simulate vehicles crossing the road; print the maxima and the "
+                       "comfort verdict per speed; write NetCDF, JSON/CSV and PNG results.")
+    add_config_arguments(p, default_preset=DEFAULT_PRESET)
+    p.add_argument("--speed", type=float, nargs="+", metavar="KMH", help="speeds [km/h]")
+    p.add_argument("--vehicle", metavar="NAME",
+                   help="design-car (default), field-test-car, emergency-vehicle")
+    p.add_argument("--vehicles", type=int, metavar="N", help="number of vehicles in a platoon")
+    p.add_argument("--spacing", type=float, metavar="M",
+                   help="front-to-front spacing of the platoon [m]")
+    p.add_argument("--method", choices=METHODS, help="solver (default exact)")
+    p.add_argument("--dt", type=float, metavar="S", help="output time step [s] (default 0.001)")
+    p.add_argument("--t-end", type=float, metavar="S",
+                   help="end time [s] (default: last axle off the road + 5 s)")
+    p.add_argument("--out", type=Path, metavar="DIR",
+                   help="results folder (default results/<name>)")
+    p.add_argument("--no-files", action="store_true", help="write no result files")
+    p.add_argument("--json", action="store_true", help="print one JSON list on stdout")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    config = config_from_args(args)
+    settings = settings_from_config(
+        config, speeds_kmh=args.speed, vehicle=args.vehicle, n_vehicles=args.vehicles,
+        spacing_m=args.spacing, method=args.method, dt=args.dt, t_end=args.t_end)
+    out = None if args.no_files else (args.out or Path("results") / config.road.name)
+    summaries = run_speeds(config, settings, out, progress=not args.json)
+    if args.json:
+        print(json.dumps(summaries))
+        return 0
+    road = config.road
+    print(f"{road.name}: N = {road.n_pontoons}, total length {road.total_length:g} m, "
+          f"hydro set {road.hydro.label!r}; {settings.traffic(settings.speeds_kmh[0]).label}")
+    print(format_summary(summaries))
+    deck = "whole deck" if settings.limits.whole_deck else "pontoon centres (thesis a_c)"
+    print(f"verdict on the {deck}; limits: a_max = (80/c)^2 0.1 g (eq 9.1), "
+          f"theta_max 1.8/1.35 deg (NOA 2007)")
+    if out is not None:
+        print(f"results written to {out}/")
+    return 0
