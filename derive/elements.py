@@ -8,6 +8,7 @@ order, local DOF names and the sympy matrix to emit; both derivations must agree
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 
 import sympy as sp
 
@@ -60,7 +61,8 @@ def joint_measures(schematization: Schematization, left_kind: str, right_kind: s
     return sp.expand(deltas.jacobian(q))
 
 
-def element_functions(schematization: Schematization) -> list[ElementFunction]:
+@cache
+def element_functions(schematization: Schematization) -> tuple[ElementFunction, ...]:
     """All element functions of ``schematization`` derived by Lagrange's equations."""
     out: list[ElementFunction] = []
     for kind in PONTOON_KINDS:
@@ -88,4 +90,4 @@ def element_functions(schematization: Schematization) -> list[ElementFunction]:
             f"({', '.join(e.parameter for e in schematization.elements)})",
             (s.L_l, s.L_r, s.h), tuple(e.parameter for e in schematization.elements), dofs,
             joint_measures(schematization, left_kind, right_kind)))
-    return out
+    return tuple(out)

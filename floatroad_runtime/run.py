@@ -89,9 +89,16 @@ def run(config: Config, settings: RunSettings, out_dir: Path | None = None,
     """Simulate every speed; write results (NetCDF per speed, summary JSON/CSV, PNGs) to
     ``out_dir`` when given; return the per-speed summaries."""
     model = Model(config.road)
+    traffics = {s: settings.traffic(s) for s in settings.speeds_kmh}  # validate before running
+    if settings.t_end is not None:
+        for traffic in traffics.values():
+            crossing = traffic.last_exit_time(config.road.total_length)
+            if settings.t_end < crossing:
+                raise InputError("t_end", settings.t_end, f"at least the crossing time "
+                                 f"{crossing:.3f} s of {traffic.label}")
     summaries, extremes_by_speed = [], {}
     for speed in tqdm(settings.speeds_kmh, desc="speeds", disable=not progress, unit="speed"):
-        traffic = settings.traffic(speed)
+        traffic = traffics[speed]
         result = simulate(model, traffic, t_end=settings.t_end, dt=settings.dt,
                           method=settings.method,
                           require_full_crossing=settings.t_end is not None)
