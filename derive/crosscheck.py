@@ -1,4 +1,4 @@
-"""Symbolic cross-check: Lagrange (App. III) and displacement method (App. II) must agree exactly."""
+"""Symbolic cross-check: Lagrange (App. III) and the displacement method (App. II) agree."""
 
 from __future__ import annotations
 

@@ -69,7 +69,7 @@ class RoadParameters:
         object.__setattr__(self, "lengths", lengths)
         if lengths.ndim != 1 or lengths.size < 3:
             raise InputError("road.n_pontoons", lengths.size,
-                             "at least 3 pontoons (two hinged end pontoons and one or more between)")
+                             "at least 3 pontoons (two hinged end pontoons, one or more between)")
         bad = np.flatnonzero(~(np.isfinite(lengths) & (lengths > 0)))
         if bad.size:
             raise InputError(f"road.lengths[{bad[0]}]", float(lengths[bad[0]]),

@@ -91,7 +91,7 @@ class VehiclePass:
         if not np.isfinite(self.entry_time):
             raise InputError("entry_time", self.entry_time, "a finite time in s")
         if self.direction not in (1, -1):
-            raise InputError("direction", self.direction, "+1 (from x = 0) or -1 (from the far end)")
+            raise InputError("direction", self.direction, "+1 (from x = 0) or -1 (far end)")
 
 
 @dataclass(frozen=True)

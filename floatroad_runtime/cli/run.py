@@ -7,7 +7,8 @@ import json
 from pathlib import Path
 
 from floatroad_runtime.cli._common import DEFAULT_PRESET, add_config_arguments, config_from_args
-from floatroad_runtime.run import format_summary, run as run_speeds, settings_from_config
+from floatroad_runtime.run import format_summary, settings_from_config
+from floatroad_runtime.run import run as run_speeds
 from floatroad_runtime.simulate import METHODS
 
 

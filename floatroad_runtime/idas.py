@@ -1,0 +1,100 @@
+"""CasADi IDAS integration of the road's DAE, from load event to load event (thesis §6.1).
+
+Residual handed to IDAS (index 1, a = y'' algebraic)::
+
+    x = [y, v, tau],  x' = T [v, a, 1],  0 = M a + C v + K y - (F0 + tau F1)
+
+with scaled time s (t = t_start + T s). Between two events the load is F0 + tau F1 with tau the
+time since the interval start, carried as a state (no explicit time inside the integrator). One
+integrator with outputs at s = 1..m serves every run of m uniform grid steps (T = dt) and, with
+m = 1, the partial steps to and from an event (T = the partial length); they are cached by m.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import casadi as ca
+import numpy as np
+
+from floatroad_runtime.loads import LoadEvaluator
+from floatroad_runtime.model import Model
+
+
+class _Integrators:
+    def __init__(self, model: Model, reltol: float, abstol: float, options: dict) -> None:
+        n = model.n_dofs
+        M, C, K = (ca.DM(ca.Sparsity.triplet(n, n, m.tocoo().row.tolist(),
+                                             m.tocoo().col.tolist()), m.tocoo().data.tolist())
+                   for m in (model.M, model.C, model.K))
+        y, v, a = ca.SX.sym("y", n), ca.SX.sym("v", n), ca.SX.sym("a", n)
+        tau, T = ca.SX.sym("tau"), ca.SX.sym("T")
+        F0, F1 = ca.SX.sym("F0", n), ca.SX.sym("F1", n)
+        self.dae = {"x": ca.vertcat(y, v, tau), "z": a, "p": ca.vertcat(F0, F1, T),
+                    "ode": T * ca.vertcat(v, a, 1),
+                    "alg": ca.mtimes(M, a) + ca.mtimes(C, v) + ca.mtimes(K, y) - F0 - tau * F1}
+        self.opts = {"reltol": reltol, "abstol": abstol, "calc_ic": True, **options}
+        self.n = n
+        self.get = lru_cache(maxsize=None)(self._build)
+
+    def _build(self, m: int) -> ca.Function:
+        return ca.integrator(f"road_{m}", "idas", self.dae, 0.0, np.arange(1.0, m + 1.0),
+                             self.opts)
+
+
+def integrate_idas(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray,
+                   settings) -> tuple:
+    """States on the grid ``t`` and at the ``events`` (see :func:`simulate.simulate`)."""
+    ints = _Integrators(model, settings.reltol, settings.abstol, settings.options)
+    n = ints.n
+    dt = t[1] - t[0]
+    bounds = np.concatenate(([t[0]], events, [t[-1]]))
+    X = np.zeros((t.size, 2 * n))
+    EX = np.zeros((events.size, 2 * n))
+    x = np.zeros(2 * n)
+    z = np.zeros(n)
+    calls = 0
+
+    for k in range(bounds.size - 1):
+        a, b = bounds[k], bounds[k + 1]
+        f1, f3 = loads(np.array([a + 0.25 * (b - a), a + 0.75 * (b - a)]))
+        slope = 2 * (f3 - f1) / (b - a)
+        f0 = f1 - slope * 0.25 * (b - a)
+        first = int(np.searchsorted(t, a, side="right"))      # first grid point > a
+        last = int(np.searchsorted(t, b, side="right")) - 1   # last grid point <= b
+        tau = 0.0
+        if last >= first:
+            g1 = t[first]
+            xs, z = _advance_from(ints, x, z, 0.0, g1 - a, 1, f0, slope, n)
+            calls += 1
+            x = xs[-1]
+            X[first] = x
+            tau = g1 - a
+            m = last - first
+            if m:
+                xs, z = _advance_from(ints, x, z, tau, dt, m, f0, slope, n)
+                calls += 1
+                X[first + 1: last + 1] = xs
+                x = xs[-1]
+                tau += m * dt
+            if t[last] < b:
+                x, z = _advance_from(ints, x, z, tau, b - t[last], 1, f0, slope, n)
+                x = x[-1]
+                calls += 1
+        else:
+            xs, z = _advance_from(ints, x, z, 0.0, b - a, 1, f0, slope, n)
+            calls += 1
+            x = xs[-1]
+        if k < events.size:
+            EX[k] = x
+    return X[:, :n], X[:, n:], EX[:, :n], EX[:, n:], {"integrator_calls": calls,
+                                                      "integrators_built": ints.get.cache_info()
+                                                      .currsize}
+
+
+def _advance_from(ints, x, z, tau, T, m, f0, slope, n):
+    """Integrate m scaled steps of length T from time-in-interval tau; states after each."""
+    res = ints.get(m)(x0=np.concatenate([x, [tau]]), z0=z,
+                      p=np.concatenate([f0, slope, [T]]))
+    xf = np.array(res["xf"])
+    return xf[: 2 * n].T, np.array(res["zf"])[:, -1]
