@@ -69,6 +69,11 @@ class Schematization:
     description: str
     elements: tuple[JointElement, ...]
 
+    def __post_init__(self) -> None:
+        if not self.name.isidentifier():
+            raise ValueError(f"schematization name {self.name!r} must be a Python identifier "
+                             "(it names the generated modules)")
+
     @property
     def parameters(self) -> tuple[str, ...]:
         return tuple(e.parameter for e in self.elements)

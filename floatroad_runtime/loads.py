@@ -66,20 +66,18 @@ class LoadEvaluator:
         t = np.atleast_1d(np.asarray(t, dtype=float))
         road = self.model.road
         x = self.axles.positions(t, road.total_length)
-        idx, xi = self.model.locate(np.nan_to_num(x, nan=-1.0))
-        on = ~np.isnan(x) & (idx >= 0)
-        weight = np.where(on, self.axles.loads, 0.0)
+        rows, axle = np.nonzero(~np.isnan(x))          # only the axles that are on the road
+        idx, xi = self.model.locate(x[rows, axle])
+        weight = self.axles.loads[axle]
         if self.thesis_literal:
-            since_entry = t[:, None] - self.axles.start_times
+            since_entry = t[rows] - self.axles.start_times[axle]
             last = idx == road.n_pontoons - 1
             weight = np.where(last & (since_entry < self.boundaries[-2]), 0.0, weight)
         n_dofs = self.model.n_dofs
         out = np.zeros(t.size * n_dofs + 1)
-        rows = np.broadcast_to(np.arange(t.size)[:, None], idx.shape)
-        safe = np.maximum(idx, 0)
         for j in range(2):
-            d = self.table.dofs[safe, j]
-            val = weight * (self.table.c0[safe, j] + xi * self.table.c1[safe, j])
+            d = self.table.dofs[idx, j]
+            val = weight * (self.table.c0[idx, j] + xi * self.table.c1[idx, j])
             flat = np.where(d >= 0, rows * n_dofs + d, t.size * n_dofs)
-            out += np.bincount(flat.ravel(), weights=val.ravel(), minlength=out.size)
+            out += np.bincount(flat, weights=val, minlength=out.size)
         return out[:-1].reshape(t.size, n_dofs)

@@ -99,6 +99,14 @@ def _grid(t_end: float, dt: float) -> np.ndarray:
     return dt * np.arange(n + 1)
 
 
+def _snap(events: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Events strictly inside the grid span; an event within round-off of a grid point is moved
+    onto it, so that "at a grid point" is decided exactly (shift < 1e-9 dt)."""
+    k = np.clip(np.rint(events / (t[1] - t[0])).astype(int), 0, t.size - 1)
+    events = np.where(np.abs(events - t[k]) < 1e-9 * (t[1] - t[0]), t[k], events)
+    return np.unique(events[(events > 0) & (events < t[-1])])
+
+
 def _accelerations(model: Model, F: np.ndarray, y: np.ndarray, v: np.ndarray) -> np.ndarray:
     """a = M^-1 (F - C v - K y) for rows of F, y, v (eq 9.11)."""
     rhs = F - (model.C @ v.T).T - (model.K @ y.T).T
@@ -140,21 +148,20 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
         raise InputError("t_end", t_end, f"at least the crossing time {crossing:.3f} s")
     loads = LoadEvaluator(model, traffic, thesis_literal)
     t = _grid(t_end, dt)
-    events = loads.events()
-    events = events[(events > 0) & (events < t[-1])]
+    events = _snap(loads.events(), t)
     log.info("simulating %s, %s: %d steps, %d load events, method %s", model.road.name,
              traffic.label, t.size - 1, events.size, method)
+    F = loads(t)
+    if events.size:  # right-hand limits at grid points that coincide with events
+        on = np.isin(t, events)
+        F[on] = loads(t[on] + 1e-9 * max(1.0, t[-1]))
     if method == "exact":
-        y, v, ey, ev, stats = _exact(model, loads, t, events)
+        y, v, ey, ev, stats = _exact(model, loads, t, events, F)
     elif method == "scipy":
         y, v, ey, ev, stats = _scipy(model, loads, t, events, settings or ScipySettings())
     else:
         from floatroad_runtime.idas import integrate_idas
         y, v, ey, ev, stats = integrate_idas(model, loads, t, events, settings or IdasSettings())
-    F = loads(t)
-    if events.size:  # right-hand limits at grid points that coincide with events
-        on = np.isin(t, events)
-        F[on] = loads(t[on] + 1e-9 * max(1.0, t[-1]))
     a = _accelerations(model, F, y, v)
     am, ap = _event_accelerations(model, loads, events, ey, ev)
     return SimulationResult(model, traffic, method, t, y, v, a, events, ey, ev, am, ap,
@@ -191,43 +198,56 @@ def modal_basis(model: Model) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
     return lam[keep], V[:, keep], W_full[keep], weight[keep]
 
 
-def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray):
+def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray,
+           F_grid: np.ndarray):
+    """Modal first-order hold. A grid step without an event inside or at its ends is "clean":
+    its load is linear between the grid values. Steps touching an event are split at the events
+    and each piece is integrated on its own; all pieces are carried to the step end."""
     lam, V, W, weight = modal_basis(model)
     n = model.n_dofs
     dt = t[1] - t[0]
-    knots = np.union1d(t, events)
-    h = np.diff(knots)
-    start = knots[:-1]
-    Fq1 = loads(start + h / 4)
-    Fq3 = loads(start + 3 * h / 4)
-    slope = 2 * (Fq3 - Fq1) / h[:, None]
-    F0 = Fq1 - slope * (h / 4)[:, None]
-    G0 = F0 @ W.T
-    G1 = slope @ W.T
-    z = lam[None, :] * h[:, None]
-    p1, p2 = _phi(z, h[:, None])
-    contrib = p1 * G0 + p2 * G1                                 # at each knot-interval end
-    step = np.clip(np.searchsorted(t, start, side="right") - 1, 0, t.size - 2)
-    end = knots[1:]
-    to_step_end = np.exp(lam[None, :] * (t[step + 1] - end)[:, None])
-    U = np.zeros((t.size - 1, lam.size), dtype=complex)
-    np.add.at(U, step, contrib * to_step_end)
+    p1, p2 = _phi(lam * dt, dt)
     pole = np.exp(lam * dt)
+    # U_k = (phi1 W) F_k + (phi2 W) (F_k+1 - F_k)/dt, in real arithmetic
+    B0 = W.T * (p1 - p2 / dt)
+    B1 = W.T * (p2 / dt)
+    U = (F_grid[:-1] @ B0.real + F_grid[1:] @ B1.real) \
+        + 1j * (F_grid[:-1] @ B0.imag + F_grid[1:] @ B1.imag)
+    # steps touching an event
+    ev_step = np.searchsorted(t, events, side="right") - 1
+    dirty = np.unique(np.concatenate([ev_step, ev_step - (np.isin(events, t))]))
+    dirty = dirty[(dirty >= 0) & (dirty < t.size - 1)]
+    knots_per_step = [np.concatenate(([t[k]], events[ev_step == k], [t[k + 1]])) for k in dirty]
+    pieces = [(k, a, b) for k, kn in zip(dirty, knots_per_step, strict=True)
+              for a, b in zip(kn[:-1], kn[1:], strict=True) if b > a]
+    piece_contrib = np.zeros((0, lam.size), dtype=complex)
+    if pieces:
+        pk, pa, pb = (np.array(v) for v in zip(*pieces, strict=True))
+        h = pb - pa
+        Fq1 = loads(pa + h / 4)
+        Fq3 = loads(pa + 3 * h / 4)
+        pslope = 2 * (Fq3 - Fq1) / h[:, None]
+        F0 = Fq1 - pslope * (h / 4)[:, None]
+        q1, q2 = _phi(lam[None, :] * h[:, None], h[:, None])
+        piece_contrib = q1 * (F0 @ W.T) + q2 * (pslope @ W.T)
+        U[dirty] = 0.0
+        np.add.at(U, pk, piece_contrib * np.exp(lam[None, :] * (t[pk + 1] - pb)[:, None]))
     Z = np.zeros((t.size, lam.size), dtype=complex)
     for m in range(lam.size):
-        Z[1:, m] = ss.lfilter([1.0], [1.0, -pole[m]], U[:, m], zi=[0.0])[0]
-    X = (Z * weight) @ V.T
-    X = X.real
-    # states at the events: advance from the preceding grid point through its sub-intervals
-    ez = np.zeros((events.size, lam.size), dtype=complex)
+        Z[1:, m] = ss.lfilter([1.0], [1.0, -pole[m]], U[:, m])
+    Vw = V * weight
+    X = Z.real @ Vw.real.T - Z.imag @ Vw.imag.T
+    # states at the events: from the preceding grid point through the pieces up to the event
+    EX = np.zeros((events.size, 2 * n))
     if events.size:
-        ev_step = np.clip(np.searchsorted(t, events, side="right") - 1, 0, t.size - 2)
-        ez = Z[ev_step] * np.exp(lam[None, :] * (events - t[ev_step])[:, None])
-        for e_i, (te, k) in enumerate(zip(events, ev_step, strict=True)):
-            sel = np.flatnonzero((step == k) & (end <= te + 1e-15))
-            ez[e_i] += (contrib[sel] * np.exp(lam[None, :] * (te - end[sel])[:, None])).sum(0)
-    EX = ((ez * weight) @ V.T).real
-    stats = {"modes": int(lam.size), "intervals": int(h.size)}
+        k = np.clip(ev_step, 0, t.size - 2)
+        ez = Z[k] * np.exp(lam[None, :] * (events - t[k])[:, None])
+        for e_i, te in enumerate(events):
+            sel = np.flatnonzero((pk == k[e_i]) & (pb <= te + 1e-15))
+            ez[e_i] += (piece_contrib[sel] * np.exp(lam[None, :] * (te - pb[sel])[:, None])
+                        ).sum(0)
+        EX = ez.real @ Vw.real.T - ez.imag @ Vw.imag.T
+    stats = {"modes": int(lam.size), "split_steps": int(dirty.size)}
     return X[:, :n], X[:, n:], EX[:, :n], EX[:, n:], stats
 
 

@@ -103,3 +103,14 @@ def test_thesis_literal_load_differs_only_on_the_last_pontoon(final_model):
     literal = LoadEvaluator(final_model, traffic, thesis_literal=True)(t)
     diff = np.abs(fixed - literal).max(axis=0)
     assert np.flatnonzero(diff > 0).tolist() == [final_model.n_dofs - 1]
+
+
+def test_exact_handles_events_on_grid_points(final_model):
+    """A platoon at 120 km/h on a 0.6 ms grid: many axle events fall on (or within round-off
+    of) grid points; exact and a tight Radau must still agree."""
+    traffic = Traffic.stream(DESIGN_CAR, 120.0, 74.8, n_vehicles=2)
+    a = simulate(final_model, traffic, t_end=2.0, dt=6e-4)
+    b = simulate(final_model, traffic, t_end=2.0, dt=6e-4, method="scipy",
+                 settings=ScipySettings("Radau", rtol=1e-10, atol=1e-13))
+    assert np.isin(a.t, a.event_t).sum() > 10
+    np.testing.assert_allclose(a.a, b.a, atol=1e-7 * np.abs(a.a).max())

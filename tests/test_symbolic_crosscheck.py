@@ -8,7 +8,7 @@ from derive.crosscheck import differences
 from derive.kinematics import JOINT_KINDS
 from derive.schematizations import SCHEMATIZATIONS, JointElement, Schematization
 
-DECK_BUFFER = Schematization("deck-buffer", "horizontal spring/dashpot at deck level", (
+DECK_BUFFER = Schematization("deck_buffer", "horizontal spring/dashpot at deck level", (
     JointElement("spring", "horizontal", "k_h", "N/m", height="1/2"),
     JointElement("dashpot", "horizontal", "c_h", "Ns/m", height="1/2")))
 

@@ -1,0 +1,82 @@
+"""Simulation benchmarks (issue 3): each method side by side in one process, median of repeats.
+
+Run: python benchmarks/bench_simulation.py [--repeats 5] [--quick]
+Prints a Markdown table (copied into docs/performance.md) with the median wall time, the ratio
+to scipy Radau at the thesis' tolerances, and the error of each method against ``exact``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+
+from floatroad_runtime import Model, load_preset, parse_config
+from floatroad_runtime.presets import preset_data
+from floatroad_runtime.simulate import IdasSettings, ScipySettings, simulate
+from floatroad_runtime.traffic import DESIGN_CAR, Traffic
+
+
+def _time(fn, repeats):
+    times, out = [], None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times), out
+
+
+def _err(res, ref):
+    return float(np.abs(res.a - ref.a).max() / np.abs(ref.a).max())
+
+
+def case(name, model, traffic, t_end, dt, methods, repeats):
+    rows = []
+    ref_time, ref = _time(lambda: simulate(model, traffic, t_end=t_end, dt=dt), repeats)
+    results = {"exact": (ref_time, ref)}
+    for label, kwargs in methods.items():
+        results[label] = _time(lambda kw=kwargs: simulate(model, traffic, t_end=t_end, dt=dt,
+                                                          **kw), repeats)
+    base = results.get("scipy Radau rtol 1e-3", (None,))[0]
+    for label, (seconds, res) in results.items():
+        ratio = f"{base / seconds:.1f}x" if base else "-"
+        rows.append(f"| {name} | {label} | {seconds * 1e3:.0f} ms | {ratio} | "
+                    f"{_err(res, ref):.1e} |")
+    return rows
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--repeats", type=int, default=5)
+    p.add_argument("--quick", action="store_true", help="one repeat, skip the N = 1000 case")
+    args = p.parse_args(argv)
+    repeats = 1 if args.quick else args.repeats
+    final = Model(load_preset("thesis-final").road)
+    radau3 = {"method": "scipy", "settings": ScipySettings("Radau", rtol=1e-3, atol=1e-6)}
+    methods = {
+        "scipy Radau rtol 1e-3": radau3,
+        "idas rtol 1e-8": {"method": "idas", "settings": IdasSettings(reltol=1e-8, abstol=1e-10)},
+    }
+    print("| case | method | median time | speed-up vs Radau 1e-3 | max rel. error of a vs exact |")
+    print("|---|---|---|---|---|")
+    single = Traffic.single(DESIGN_CAR, 120.0)
+    for row in case("N=20 thesis-final, 1 car 120 km/h, 1 ms", final, single, None, 1e-3,
+                    methods, repeats):
+        print(row, flush=True)
+    platoon = Traffic.stream(DESIGN_CAR, 120.0, 74.8, t_end=30.0)
+    for row in case("N=20 platoon 74.8 m, 120 km/h, 30 s, 0.6 ms", final, platoon, 30.0, 6e-4,
+                    methods, repeats):
+        print(row, flush=True)
+    if not args.quick:
+        data = preset_data("thesis-reference")
+        data["road"]["n_pontoons"] = 1000
+        big = Model(parse_config(data).road)
+        t_big, res = _time(lambda: simulate(big, single, dt=1e-3, method="exact"), 1)
+        print(f"| N=1000 (3.5 km), 1 car 120 km/h, 1 ms | exact | {t_big:.1f} s | - | - |")
+        del res
+
+
+if __name__ == "__main__":
+    main()
