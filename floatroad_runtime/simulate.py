@@ -15,6 +15,9 @@ across an event.
     ``scipy.integrate.solve_ivp`` (Radau or BDF) from event to event: an independent reference.
 ``idas``
     CasADi's IDAS on the generated model's residual, event to event (floatroad_runtime.idas).
+``newmark``
+    average-acceleration Newmark with a sparse LU, event to event: second order, O(N) per step,
+    for long roads (floatroad_runtime.newmark).
 
 Accelerations always come from the equation of motion (eq 9.11), never from differencing.
 """
@@ -36,7 +39,7 @@ from floatroad_runtime.traffic import Traffic
 
 log = logging.getLogger(__name__)
 
-METHODS = ("exact", "idas", "scipy")
+METHODS = ("exact", "idas", "scipy", "newmark")
 #: time after the last axle has left the road that a default simulation continues [s]
 DEFAULT_TAIL_S = 5.0
 
@@ -131,7 +134,7 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
     ----------
     t_end : s, default until the last axle has left the road plus 5 s.
     dt : output grid spacing [s].
-    method : "exact", "idas" or "scipy".
+    method : "exact", "idas", "scipy" or "newmark".
     thesis_literal : use App. V.3's load vector with its slips (for comparisons with the thesis).
     require_full_crossing : reject a ``t_end`` before the last axle has left the road.
     """
@@ -159,6 +162,9 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
         y, v, ey, ev, stats = _exact(model, loads, t, events, F)
     elif method == "scipy":
         y, v, ey, ev, stats = _scipy(model, loads, t, events, settings or ScipySettings())
+    elif method == "newmark":
+        from floatroad_runtime.newmark import integrate_newmark
+        y, v, ey, ev, stats = integrate_newmark(model, loads, t, events)
     else:
         from floatroad_runtime.idas import integrate_idas
         y, v, ey, ev, stats = integrate_idas(model, loads, t, events, settings or IdasSettings())
