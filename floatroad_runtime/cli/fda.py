@@ -1,0 +1,127 @@
+"""``floatroad-sim fda``: frequency-domain response analysis (thesis §10, FDA.m)."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from floatroad_runtime.cli._common import add_config_arguments, config_from_args
+from floatroad_runtime.frequency import (
+    frequency_grid,
+    transfer_curves,
+    tuned_road,
+    tuning_parameters,
+)
+from floatroad_runtime.modal import modes
+from floatroad_runtime.model import Model
+from floatroad_runtime.resonance import critical_modes
+
+CURVES = {
+    "thesis": ("fda_thesis_eq_10_13.png",
+               "thesis eq 10.13 (FDA.m, literal): omega^2 * column sum of |H|, central heave DOF",
+               "omega^2 sum_i |H_ij| [mixed units]"),
+    "point": ("fda_point_load.png", "deck acceleration at the station per unit load at load_at",
+              "|A| [m/s^2 / N]"),
+    "synchronous": ("fda_synchronous.png",
+                    "deck acceleration at the station, unit loads in phase on every pontoon",
+                    "|A| [m/s^2 / N]"),
+}
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("fda", help="transfer functions H(omega), thesis eq 10.13 and deck "
+                       "acceleration transfers",
+                       description="Frequency-domain response (thesis §10): H(omega) = "
+                       "(K + i omega C - omega^2 M)^-1 on a grid; the thesis' eq 10.13 literally "
+                       "and the deck-acceleration transfers of a point load and of a synchronous "
+                       "load on all pontoons. One curve per --values entry of --param.")
+    add_config_arguments(p)
+    p.add_argument("--param", metavar="NAME",
+                   help="tuning parameter (n_pontoons, length, length_2_19, c, c_intermediate, "
+                   "k_closing, damping_pitch, ...; SI units)")
+    p.add_argument("--values", type=float, nargs="+", metavar="V", help="values of --param")
+    p.add_argument("--omega-max", type=float, default=5.0, metavar="RAD_S",
+                   help="highest frequency (default 5, as FDA.m)")
+    p.add_argument("--n-omega", type=int, default=2000, metavar="N",
+                   help="number of frequencies (default 2000)")
+    p.add_argument("--station", type=float, metavar="X",
+                   help="deck position of the acceleration [m] (default: the joint at the left "
+                   "end of pontoon N//2)")
+    p.add_argument("--load-at", type=float, metavar="X",
+                   help="position of the unit point load [m] (default: the station)")
+    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    p.add_argument("--out", metavar="DIR", help="write PNG plots and fda_curves.csv into DIR")
+    p.set_defaults(func=run)
+
+
+def _write_csv(path: Path, omega: np.ndarray, results: list) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(suffix=".csv.tmp", dir=path.parent)
+    with os.fdopen(fd, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["omega_rad_s"] + [f"{name}[{label}]" for label, _, tc in results
+                                      for name in CURVES])
+        cols = [np.abs(getattr(tc, name)) for _, _, tc in results for name in CURVES]
+        for k, om in enumerate(omega):
+            w.writerow([f"{om:.8g}"] + [f"{c[k]:.8e}" for c in cols])
+    os.replace(tmp, path)
+
+
+def run(args: argparse.Namespace) -> int:
+    from floatroad_runtime.errors import InputError
+
+    config = config_from_args(args)
+    if (args.param is None) != (args.values is None):
+        raise InputError("--param/--values", args.param or args.values,
+                         "both or neither (one curve per value)")
+    if args.param is not None and args.param not in tuning_parameters(config):
+        raise InputError("--param", args.param,
+                         f"one of {', '.join(tuning_parameters(config))}")
+    omega = frequency_grid(args.omega_max, args.n_omega)
+    cases = ([(f"{args.param}={v:g}", tuned_road(config, args.param, v), v)
+              for v in args.values] if args.param else [(config.road.name, config.road, None)])
+    results = []
+    curves_json = []
+    for label, road, value in cases:
+        model = Model(road)
+        tc = transfer_curves(model, omega, args.station, args.load_at)
+        crit = critical_modes(modes(model), 1)
+        results.append((label, crit, tc))
+        curves_json.append({"label": label, "value": value, **tc.peaks(),
+                            "critical_modes_omega_rad_s": [c.omega for c in crit],
+                            "critical_modes_stable": [c.mode.stable for c in crit]})
+    out = {"road": config.road.name, "parameter": args.param,
+           "omega_grid_rad_s": {"min": float(omega[0]), "max": float(omega[-1]),
+                                "n": int(omega.size)},
+           "station_m": results[0][2].station, "load_at_m": results[0][2].load_at,
+           "thesis_dof": results[0][2].dof, "curves": curves_json}
+    if args.out:
+        from floatroad_runtime.plotting_modes import plot_transfer_family
+        folder = Path(args.out)
+        figures = []
+        for name, (fname, title, ylabel) in CURVES.items():
+            figures.append(str(plot_transfer_family(
+                omega, [getattr(tc, name) for _, _, tc in results], [r[0] for r in results],
+                folder / fname, f"{config.road.name}: {title}", ylabel,
+                sorted({c.omega for _, crit, _ in results for c in crit}))))
+        _write_csv(folder / "fda_curves.csv", omega, results)
+        out["figures"] = figures + [str(folder / "fda_curves.csv")]
+    if args.json:
+        print(json.dumps(out))
+        return 0
+    print(f"{out['road']}: {omega.size} frequencies in [{omega[0]:.4g}, {omega[-1]:.4g}] rad/s, "
+          f"station {out['station_m']:g} m, load at {out['load_at_m']:g} m")
+    print(f"{'curve':<28} {'eq10.13 peak':>18} {'point peak':>22} {'synchronous peak':>22}")
+    for c in curves_json:
+        cells = [f"{c[k]['peak_amplitude']:.3e} @{c[k]['peak_omega_rad_s']:.3f}"
+                 for k in CURVES]
+        print(f"{c['label']:<28} {cells[0]:>18} {cells[1]:>22} {cells[2]:>22}")
+    for f in out.get("figures", []):
+        print(f"wrote {f}")
+    return 0

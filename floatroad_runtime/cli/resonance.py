@@ -1,0 +1,77 @@
+"""``floatroad-sim resonance``: critical modes and critical vehicle spacing (thesis §9.4.3)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+
+from floatroad_runtime.cli._common import add_config_arguments, config_from_args
+from floatroad_runtime.errors import InputError
+from floatroad_runtime.model import Model
+from floatroad_runtime.resonance import resonance_report
+
+#: design speeds of the thesis (Fig. 9.24) [km/h]
+DESIGN_SPEEDS_KMH = (30.0, 50.0, 80.0, 100.0, 120.0)
+#: km/h -> m/s, applied once here at the edge
+KMH = 1 / 3.6
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("resonance", help="critical modes, critical vehicle spacing md = c T",
+                       description="Modes a platoon of equally spaced vehicles can drive into "
+                       "resonance (unstable and least-damped modes, thesis §9.4.3) and the "
+                       "critical mutual distance md = c T per design speed (Fig. 9.24).")
+    add_config_arguments(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    p.add_argument("--omega", type=float, metavar="RAD_S",
+                   help="take this angular frequency for the spacing table instead of the "
+                   "first critical mode (the thesis' value is 2.799)")
+    p.add_argument("--speeds", type=float, nargs="+", metavar="KMH",
+                   default=list(DESIGN_SPEEDS_KMH), help="vehicle speeds [km/h]")
+    p.add_argument("--n-least-damped", type=int, default=3, metavar="N",
+                   help="also list the N least-damped stable modes (default 3)")
+    p.add_argument("--out", metavar="DIR", help="write mode-shape plots (PNG) into DIR")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    config = config_from_args(args)
+    bad = [v for v in args.speeds if not np.isfinite(v) or v <= 0]
+    if bad:
+        raise InputError("--speeds", bad[0], "positive speeds in km/h")
+    labels = [f"{v:g}" for v in args.speeds]
+    rep = resonance_report(config.road, np.asarray(args.speeds) * KMH, args.omega,
+                           args.n_least_damped)
+    out = {"road": config.road.name, "n_pontoons": config.road.n_pontoons,
+           **rep.as_dict(labels)}
+    if args.out:
+        from floatroad_runtime.plotting_modes import plot_mode_shapes
+        osc = [m for m in rep.modes if m.lam.imag != 0]
+        chosen = osc[:4] + [c.mode for c in rep.critical
+                            if not c.mode.stable and all(c.mode is not m for m in osc[:4])]
+        number = {id(m): i for i, m in enumerate(rep.modes, 1)}   # Mode holds arrays: no ==
+        names = [f"mode {number[id(m)]}" for m in chosen]
+        path = plot_mode_shapes(Model(config.road), chosen,
+                                Path(args.out) / "mode_shapes.png", names)
+        out["figures"] = [str(path)]
+    if args.json:
+        print(json.dumps(out))
+        return 0
+    print(f"{out['road']}: N = {out['n_pontoons']}")
+    print(f"{'#':>2}  {'reason':<13} {'lambda [1/s]':>24}  {'T [s]':>7}  {'zeta':>9}")
+    for i, c in enumerate(out["critical_modes"], 1):
+        print(f"{i:>2}  {c['reason']:<13} {c['lambda_re']:>11.4g} {c['lambda_im']:+11.4g}i  "
+              f"{c['period_s']:>7.4g}  {c['damping_ratio']:>9.3g}")
+    if out["critical_spacing_m"]:
+        print(f"critical mutual distance md = c T, T = {out['spacing_period_s']:.4g} s "
+              f"(omega = {out['spacing_omega_rad_s']:.4g} rad/s, {out['spacing_source']})")
+        print(f"{'c [km/h]':>9}  {'md [m]':>7}")
+        for v, md in out["critical_spacing_m"].items():
+            print(f"{v:>9}  {md:>7.1f}")
+    print(out["verdict"])
+    for f in out.get("figures", []):
+        print(f"wrote {f}")
+    return 0
