@@ -11,7 +11,7 @@ import numpy as np
 from floatroad_runtime.cli._common import add_config_arguments, config_from_args
 from floatroad_runtime.errors import InputError
 from floatroad_runtime.model import Model
-from floatroad_runtime.resonance import resonance_report
+from floatroad_runtime.resonance import platoon_check, resonance_report, zero_negative
 
 #: design speeds of the thesis (Fig. 9.24) [km/h]
 DESIGN_SPEEDS_KMH = (30.0, 50.0, 80.0, 100.0, 120.0)
@@ -34,6 +34,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--n-least-damped", type=int, default=3, metavar="N",
                    help="also list the N least-damped stable modes (default 3)")
     p.add_argument("--out", metavar="DIR", help="write mode-shape plots (PNG) into DIR")
+    p.add_argument("--zero-negative", action="store_true",
+                   help="set negative hydrodynamic coefficients to zero first (shows that they "
+                   "cause the instability)")
+    p.add_argument("--platoon", action="store_true",
+                   help="time-domain platoon check: streams at md = c T and 20 %% off it")
+    p.add_argument("--n-vehicles", type=int, default=30, metavar="N",
+                   help="vehicles per stream of the platoon check (default 30)")
+    p.add_argument("--dt", type=float, default=0.005, metavar="S",
+                   help="output step of the platoon simulations (default 0.005 s)")
     p.set_defaults(func=run)
 
 
@@ -43,10 +52,14 @@ def run(args: argparse.Namespace) -> int:
     if bad:
         raise InputError("--speeds", bad[0], "positive speeds in km/h")
     labels = [f"{v:g}" for v in args.speeds]
-    rep = resonance_report(config.road, np.asarray(args.speeds) * KMH, args.omega,
-                           args.n_least_damped)
-    out = {"road": config.road.name, "n_pontoons": config.road.n_pontoons,
-           **rep.as_dict(labels)}
+    road = zero_negative(config.road) if args.zero_negative else config.road
+    speeds = np.asarray(args.speeds) * KMH
+    rep = resonance_report(road, speeds, args.omega, args.n_least_damped)
+    out = {"road": road.name, "n_pontoons": road.n_pontoons, **rep.as_dict(labels)}
+    check = None
+    if args.platoon:
+        check = platoon_check(road, speeds, args.omega, args.n_vehicles, dt=args.dt)
+        out["platoon"] = check.as_dict(labels)
     if args.out:
         from floatroad_runtime.plotting_modes import plot_mode_shapes
         osc = [m for m in rep.modes if m.lam.imag != 0]
@@ -54,9 +67,23 @@ def run(args: argparse.Namespace) -> int:
                             if not c.mode.stable and all(c.mode is not m for m in osc[:4])]
         number = {id(m): i for i, m in enumerate(rep.modes, 1)}   # Mode holds arrays: no ==
         names = [f"mode {number[id(m)]}" for m in chosen]
-        path = plot_mode_shapes(Model(config.road), chosen,
-                                Path(args.out) / "mode_shapes.png", names)
+        path = plot_mode_shapes(Model(road), chosen, Path(args.out) / "mode_shapes.png", names)
         out["figures"] = [str(path)]
+        if check is not None:
+            from floatroad_runtime.plotting_modes import plot_platoon
+            rows = [{"speed_kmh": r.speed_m_s / KMH, "spacing_m": r.spacing_m,
+                     "label": "md" if r.factor == 1.0 else f"{r.factor:g} md",
+                     "peaks": r.passage_mode_acc} for r in check.runs]
+            out["figures"].append(str(plot_platoon(
+                rows, Path(args.out) / "platoon_mode_acc.png",
+                f"{road.name}: critical-mode deck acceleration per passage")))
+            for r in rows:
+                r["peaks"] = next(x.passage_peak_acc for x in check.runs
+                                  if x.speed_m_s == r["speed_kmh"] * KMH
+                                  and x.spacing_m == r["spacing_m"])
+            out["figures"].append(str(plot_platoon(
+                rows, Path(args.out) / "platoon_peak_acc.png",
+                f"{road.name}: peak deck acceleration per passage")))
     if args.json:
         print(json.dumps(out))
         return 0
@@ -72,6 +99,11 @@ def run(args: argparse.Namespace) -> int:
         for v, md in out["critical_spacing_m"].items():
             print(f"{v:>9}  {md:>7.1f}")
     print(out["verdict"])
+    if check is not None:
+        print(f"platoon check ({args.n_vehicles} vehicles per stream, stations "
+              f"{', '.join(f'{x:g}' for x in check.stations)} m):")
+        for label, v in zip(labels, check.speeds(), strict=True):
+            print(f"  {label} km/h: {check.verdict(v)[1]}")
     for f in out.get("figures", []):
         print(f"wrote {f}")
     return 0
