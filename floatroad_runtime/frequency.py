@@ -95,8 +95,9 @@ class _Bands:
     def of(cls, model: Model) -> _Bands:
         return cls(model.banded(model.M), model.banded(model.C), model.banded(model.K))
 
-    def stiffness(self, omega: float) -> np.ndarray:
-        """Banded S(omega) = K + i omega C - omega^2 M (eq 10.7)."""
+    def stiffness(self, omega: float | np.ndarray) -> np.ndarray:
+        """Banded S(omega) = K + i omega C - omega^2 M (eq 10.7); broadcasts over an array of
+        omega shaped (n_omega, 1, 1)."""
         return self.k + 1j * omega * self.c - omega ** 2 * self.m
 
 
@@ -121,11 +122,11 @@ def solve(model: Model, omegas: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     bands = _Bands.of(model)
     u = HALF_BANDWIDTH
     # zgbsv storage: kl extra rows on top for the fill-in of partial pivoting
-    ab = np.zeros((3 * u + 1, model.n_dofs), dtype=complex)
+    ab = np.zeros((om.size, 3 * u + 1, model.n_dofs), dtype=complex)
+    ab[:, u:] = bands.stiffness(om[:, None, None])       # all frequencies at once (vectorized)
     out = np.empty((om.size,) + f.shape, dtype=complex)
     for i, w in enumerate(om):
-        ab[u:] = bands.stiffness(w)
-        _, _, x, info = _GBSV(u, u, ab, f, overwrite_ab=False, overwrite_b=False)
+        _, _, x, info = _GBSV(u, u, ab[i], f, overwrite_ab=True, overwrite_b=False)
         if info > 0:
             raise np.linalg.LinAlgError(
                 f"S(omega) is singular at omega = {w:g} rad/s (an undamped mode on the grid)")
@@ -262,11 +263,15 @@ class TransferCurves:
     dof: int
 
     def peaks(self) -> dict[str, dict[str, float]]:
-        """Peak frequency [rad/s] and amplitude of every curve."""
+        """Peak frequency [rad/s], amplitude and whether it lies on the edge of the grid, of
+        every curve."""
         out = {}
         for name in ("thesis", "point", "synchronous"):
             w, a = peak(self.omega, getattr(self, name))
-            out[name] = {"peak_omega_rad_s": w, "peak_amplitude": a}
+            # an acceleration transfer tends to b^T M^-1 b as omega -> infinity: a maximum at
+            # the top of the grid is that mass line, not a resonance
+            out[name] = {"peak_omega_rad_s": w, "peak_amplitude": a,
+                         "peak_at_grid_edge": bool(w in (self.omega[0], self.omega[-1]))}
         return out
 
 

@@ -93,14 +93,14 @@ def run(args: argparse.Namespace) -> int:
         tc = transfer_curves(model, omega, args.station, args.load_at)
         crit = critical_modes(modes(model), 1)
         results.append((label, crit, tc))
-        curves_json.append({"label": label, "value": value, **tc.peaks(),
+        curves_json.append({"label": label, "value": value, "station_m": tc.station,
+                            "load_at_m": tc.load_at, "thesis_dof": tc.dof, **tc.peaks(),
                             "critical_modes_omega_rad_s": [c.omega for c in crit],
                             "critical_modes_stable": [c.mode.stable for c in crit]})
     out = {"road": config.road.name, "parameter": args.param,
            "omega_grid_rad_s": {"min": float(omega[0]), "max": float(omega[-1]),
                                 "n": int(omega.size)},
-           "station_m": results[0][2].station, "load_at_m": results[0][2].load_at,
-           "thesis_dof": results[0][2].dof, "curves": curves_json}
+           "curves": curves_json}
     if args.out:
         from floatroad_runtime.plotting_modes import plot_transfer_family
         folder = Path(args.out)
@@ -115,13 +115,18 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(out))
         return 0
-    print(f"{out['road']}: {omega.size} frequencies in [{omega[0]:.4g}, {omega[-1]:.4g}] rad/s, "
-          f"station {out['station_m']:g} m, load at {out['load_at_m']:g} m")
-    print(f"{'curve':<28} {'eq10.13 peak':>18} {'point peak':>22} {'synchronous peak':>22}")
+    print(f"{out['road']}: {omega.size} frequencies in [{omega[0]:.4g}, {omega[-1]:.4g}] rad/s "
+          "(peak amplitude @ omega [rad/s]; * = on the grid edge, no resonance peak)")
+    print(f"{'curve':<24} {'station':>8} {'eq10.13 peak':>19} {'point peak':>19} "
+          f"{'synchronous peak':>19}")
     for c in curves_json:
         cells = [f"{c[k]['peak_amplitude']:.3e} @{c[k]['peak_omega_rad_s']:.3f}"
-                 for k in CURVES]
-        print(f"{c['label']:<28} {cells[0]:>18} {cells[1]:>22} {cells[2]:>22}")
+                 + ("*" if c[k]["peak_at_grid_edge"] else " ") for k in CURVES]
+        print(f"{c['label']:<24} {c['station_m']:>7g}m {cells[0]:>19} {cells[1]:>19} "
+              f"{cells[2]:>19}")
+    if any(not s for c in curves_json for s in c["critical_modes_stable"]):
+        print("note: a road with an unstable mode has no steady state; its H(omega) is still "
+              "the transfer of the model but not an observable amplitude (docs/frequency.md)")
     for f in out.get("figures", []):
         print(f"wrote {f}")
     return 0
