@@ -117,8 +117,10 @@ def solve(model: Model, omegas: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     """
     om = _check_omegas(omegas)
     f = np.asarray(rhs, dtype=complex)
-    if f.shape[0] != model.n_dofs:
+    if f.ndim not in (1, 2) or f.shape[0] != model.n_dofs:
         raise InputError("rhs", f.shape, f"first dimension {model.n_dofs} (one entry per DOF)")
+    shape = f.shape
+    f = np.asfortranarray(f.reshape(model.n_dofs, -1))   # LAPACK layout: no copy per call
     bands = _Bands.of(model)
     u = HALF_BANDWIDTH
     # zgbsv storage: kl extra rows on top for the fill-in of partial pivoting
@@ -131,7 +133,7 @@ def solve(model: Model, omegas: np.ndarray, rhs: np.ndarray) -> np.ndarray:
             raise np.linalg.LinAlgError(
                 f"S(omega) is singular at omega = {w:g} rad/s (an undamped mode on the grid)")
         out[i] = x
-    return out
+    return out.reshape((om.size,) + shape)
 
 
 def receptance(model: Model, omegas: np.ndarray) -> np.ndarray:
