@@ -135,3 +135,16 @@ def test_cli_text_states_the_defect(capsys) -> None:
     assert main(["resonance", "--preset", "thesis-final"]) == 0
     text = capsys.readouterr().out
     assert "UNSTABLE" in text and "damping_pitch" in text and "(stable)" in text
+
+
+def test_cli_zero_negative_and_mode_shape_plot(capsys, tmp_path) -> None:
+    """``--zero-negative`` removes the instability; ``--out`` writes the mode-shape PNG
+    (four lowest oscillatory modes and every unstable one) atomically."""
+    out = _json(capsys, ["resonance", "--preset", "thesis-final", "--zero-negative", "--json",
+                         "--out", str(tmp_path)])
+    assert all(c["stable"] for c in out["critical_modes"])
+    assert out["diagnosis"]["n_unstable"] == 0
+    png = tmp_path / "mode_shapes.png"
+    assert out["figures"] == [str(png)]
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not list(tmp_path.glob("*.tmp"))
