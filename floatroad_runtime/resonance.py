@@ -21,11 +21,15 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg as sl
 
 from floatroad_runtime.errors import InputError
-from floatroad_runtime.modal import Mode, modes
+from floatroad_runtime.frequency import default_station
+from floatroad_runtime.modal import Mode, modes, state_matrix
 from floatroad_runtime.model import Model
 from floatroad_runtime.parameters import RoadParameters
+from floatroad_runtime.simulate import simulate
+from floatroad_runtime.traffic import DESIGN_CAR, Traffic, Vehicle
 
 log = logging.getLogger(__name__)
 
@@ -426,10 +430,6 @@ class PlatoonCheck:
 def _modal_projector(model: Model, lam: complex) -> tuple[complex, np.ndarray, np.ndarray]:
     """(lambda_r, row of V^-1, displacement part of v_r) of the state-space eigenvalue nearest
     ``lam``: q_r = (V^-1)_r x and the mode's share of y is 2 Re(q_r phi_r)."""
-    import scipy.linalg as sl
-
-    from floatroad_runtime.modal import state_matrix
-
     values, vectors = sl.eig(state_matrix(model))
     r = int(np.argmin(np.abs(values - lam)))
     left = np.linalg.inv(vectors)[r]
@@ -438,7 +438,7 @@ def _modal_projector(model: Model, lam: complex) -> tuple[complex, np.ndarray, n
 
 def platoon_check(road: RoadParameters, speeds_m_s: np.ndarray, omega: float | None = None,
                   n_vehicles: int = 30, stations: np.ndarray | None = None, dt: float = 0.005,
-                  vehicle=None, method: str = "exact") -> PlatoonCheck:
+                  vehicle: Vehicle | None = None, method: str = "exact") -> PlatoonCheck:
     """Streams of equally spaced vehicles at md = c T and at 0.8 and 1.2 md, at each speed
     (§9.4.3, Figs 9.25-9.28; eqs 7.6-7.7 for the stream).
 
@@ -460,10 +460,6 @@ def platoon_check(road: RoadParameters, speeds_m_s: np.ndarray, omega: float | N
     method : str
         Solver of :func:`floatroad_runtime.simulate.simulate`.
     """
-    from floatroad_runtime.frequency import default_station
-    from floatroad_runtime.simulate import simulate
-    from floatroad_runtime.traffic import DESIGN_CAR, Traffic
-
     vehicle = DESIGN_CAR if vehicle is None else vehicle
     speeds = np.atleast_1d(np.asarray(speeds_m_s, dtype=float))
     critical_spacing(1.0, speeds)
