@@ -33,6 +33,10 @@ from floatroad_runtime.traffic import DESIGN_CAR, Traffic, Vehicle
 
 log = logging.getLogger(__name__)
 
+#: |lambda| below this fraction of the largest |lambda| is a rigid-body (zero) mode: a mechanism
+#: (K singular, e.g. joints only without foundation), computed as +-1e-7 noise by the eigensolver
+RIGID_BODY_TOLERANCE = 1e-6
+
 #: hydrodynamic coefficients whose sign decides passivity (dissipation / inertia)
 HYDRO_FIELDS = ("damping_heave", "damping_pitch", "added_mass_heave", "added_mass_pitch")
 
@@ -70,16 +74,31 @@ class CriticalMode:
                 "stable": self.mode.stable, "reason": self.reason}
 
 
+def rigid_body_modes(mode_list: list[Mode]) -> list[Mode]:
+    """Modes with |lambda| < :data:`RIGID_BODY_TOLERANCE` x max |lambda|: zero eigenvalues of a
+    mechanism, neither unstable nor resonant (their sign of Re lambda is round-off)."""
+    if not mode_list:
+        return []
+    scale = max(abs(m.lam) for m in mode_list)
+    return [m for m in mode_list if abs(m.lam) < RIGID_BODY_TOLERANCE * scale]
+
+
+def _flexible(mode_list: list[Mode]) -> list[Mode]:
+    rigid = {id(m) for m in rigid_body_modes(mode_list)}
+    return [m for m in mode_list if id(m) not in rigid]
+
+
 def critical_modes(mode_list: list[Mode], n_least_damped: int = 3) -> list[CriticalMode]:
     """Unstable modes (largest Re lambda first), then the ``n_least_damped`` oscillatory stable
     modes with the smallest damping ratio zeta = -Re lambda / |lambda|.
 
-    Only oscillatory modes (Im lambda != 0) have a period; real (overdamped) modes are skipped.
+    Only oscillatory modes (Im lambda != 0) have a period; real (overdamped) modes and rigid-body
+    modes (:func:`rigid_body_modes`) are skipped.
     """
     if isinstance(n_least_damped, bool) or int(n_least_damped) != n_least_damped \
             or n_least_damped < 0:
         raise InputError("n_least_damped", n_least_damped, "a whole number >= 0")
-    osc = [m for m in mode_list if m.lam.imag != 0]
+    osc = [m for m in _flexible(mode_list) if m.lam.imag != 0]
     unstable = sorted((m for m in osc if not m.stable), key=lambda m: -m.lam.real)
     stable = sorted((m for m in osc if m.stable), key=lambda m: m.damping_ratio)
     return ([CriticalMode(m, "unstable") for m in unstable]
@@ -138,12 +157,15 @@ class InstabilityDiagnosis:
         decrease, dE/dt = -y'^T C y'; a negative eigenvalue lets E grow.
     max_re_lambda_zeroed : float or None
         Largest Re lambda after setting the negative coefficients to zero (None if none).
+    n_rigid_body : int
+        Number of rigid-body (zero) modes, not counted as unstable (:func:`rigid_body_modes`).
     """
 
     unstable: list[Mode]
     negative: list[NegativeParameter]
     damping_min_eig: float
     max_re_lambda_zeroed: float | None
+    n_rigid_body: int = 0
 
     @property
     def stable_when_zeroed(self) -> bool | None:
@@ -152,7 +174,7 @@ class InstabilityDiagnosis:
         return self.max_re_lambda_zeroed <= 0
 
     def as_dict(self) -> dict[str, object]:
-        return {"n_unstable": len(self.unstable),
+        return {"n_unstable": len(self.unstable), "n_rigid_body": self.n_rigid_body,
                 "negative_parameters": [p.as_dict() for p in self.negative],
                 "damping_matrix_min_eigenvalue": self.damping_min_eig,
                 "max_lambda_re_with_negatives_zeroed": self.max_re_lambda_zeroed,
@@ -160,8 +182,11 @@ class InstabilityDiagnosis:
 
     def summary(self) -> str:
         """Plain-language verdict for reports."""
+        rigid = (f" {self.n_rigid_body} rigid-body (zero) mode(s): K is singular, the road is a "
+                 "mechanism (e.g. joints without foundation); they are neither unstable nor "
+                 "resonant." if self.n_rigid_body else "")
         if not self.unstable:
-            return "All modes are stable (Re lambda <= 0)."
+            return "All modes are stable (Re lambda <= 0)." + rigid
         fields = sorted({p.field for p in self.negative})
         text = (f"{len(self.unstable)} mode(s) are UNSTABLE (Re lambda > 0, the thesis' "
                 "'negative real part' of omega). This is a defect of the model's parameters "
@@ -173,7 +198,7 @@ class InstabilityDiagnosis:
                 for f in fields)
                 + f". With them set to zero, max Re lambda = {self.max_re_lambda_zeroed:.3g}"
                 + (" (stable)." if self.stable_when_zeroed else " (still unstable)."))
-        return text
+        return text + rigid
 
 
 def negative_parameters(road: RoadParameters) -> list[NegativeParameter]:
@@ -199,17 +224,19 @@ def diagnose_instability(road: RoadParameters, mode_list: list[Mode] | None = No
     """Unstable modes, the parameters that cause them and the eigenvalues without them."""
     model = Model(road)
     mode_list = modes(model) if mode_list is None else mode_list
-    unstable = [m for m in mode_list if not m.stable]
+    flexible = _flexible(mode_list)
+    unstable = [m for m in flexible if not m.stable]
     c = model.C.toarray()
     c_min = float(np.linalg.eigvalsh((c + c.T) / 2).min())
     negative = negative_parameters(road)
     zeroed = None
     if negative:
-        zeroed = float(max(m.lam.real for m in modes(Model(zero_negative(road)))))
+        zeroed = float(max(m.lam.real for m in _flexible(modes(Model(zero_negative(road))))))
     if unstable:
         log.warning("%s: %d unstable mode(s); negative parameters: %s", road.name,
                     len(unstable), sorted({p.field for p in negative}))
-    return InstabilityDiagnosis(unstable, negative, c_min, zeroed)
+    return InstabilityDiagnosis(unstable, negative, c_min, zeroed,
+                                len(mode_list) - len(flexible))
 
 
 def deck_shape(model: Model, mode: Mode, x: np.ndarray) -> np.ndarray:
@@ -473,7 +500,7 @@ def platoon_check(road: RoadParameters, speeds_m_s: np.ndarray, omega: float | N
     target = crit[0]
     if omega is not None:
         period_of(omega)
-        near = min((m for m in mode_list if m.lam.imag != 0),
+        near = min((m for m in _flexible(mode_list) if m.lam.imag != 0),
                    key=lambda m: abs(abs(m.lam.imag) - omega))
         target = CriticalMode(near, f"nearest to omega = {omega:g}")
     period = period_of(omega if omega is not None else target.omega)
@@ -506,5 +533,5 @@ def platoon_check(road: RoadParameters, speeds_m_s: np.ndarray, omega: float | N
             runs.append(PlatoonRun(float(c), float(md), factor, peaks, modal))
             log.info("platoon %.3g m/s, md %.3g m: last passage %.3g m/s^2 (mode %.3g)", c,
                      md, peaks[-1], modal[-1])
-    unstable = any(not m.stable for m in mode_list)
+    unstable = any(not m.stable for m in _flexible(mode_list))
     return PlatoonCheck(target, stations, int(n_vehicles), runs, unstable)

@@ -148,3 +148,19 @@ def test_cli_zero_negative_and_mode_shape_plot(capsys, tmp_path) -> None:
     assert out["figures"] == [str(png)]
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert not list(tmp_path.glob("*.tmp"))
+
+
+def test_rigid_body_modes_are_neither_unstable_nor_critical() -> None:
+    """§6.2.1's joints-only road (no foundation) is a mechanism: K has 4 zero eigenvalues, the
+    eigensolver returns them as +-1e-7 noise. They must not be reported as unstable modes nor get
+    a (meaningless, 1e10 m) critical spacing."""
+    road = load_preset("thesis-n5-joints").road
+    mode_list = modes(Model(road))
+    assert any(not m.stable for m in mode_list)            # the noise the filter is for
+    diag = diagnose_instability(road, mode_list)
+    assert diag.unstable == [] and diag.n_rigid_body > 0
+    assert "mechanism" in diag.summary()
+    crit = critical_modes(mode_list, 2)
+    assert all(abs(c.mode.lam) > 1.0 for c in crit)
+    rep = resonance_report(road, [30 / 3.6])
+    assert rep.spacing_m[0] < 10.0
