@@ -382,3 +382,40 @@ def tuned_road(config: Config, name: str, value: float) -> RoadParameters:
             hydro.pop(key, None)
         hydro[name] = float(value)         # last, so it wins over the remaining overrides
     return parse_config(data, name=f"{config.road.name} {name}={value:g}").road
+
+
+def transfer_dataset(curves: list[TransferCurves], labels: list[str],
+                     parameter: str | None = None, values: list[float] | None = None):
+    """The transfers of several roads on one grid as a labelled ``xarray.Dataset``.
+
+    Dimensions ``case`` (one per road / tuning value) and ``omega`` [rad/s]; variables
+    ``thesis_eq_10_13`` (thesis-literal, mixed units), ``point_abs`` / ``point_phase`` and
+    ``synchronous_abs`` / ``synchronous_phase`` [m/s^2/N, rad]; ``station``, ``load_at`` and the
+    tuning ``value`` as coordinates over ``case``.
+    """
+    import xarray as xr
+
+    if not curves or len(curves) != len(labels):
+        raise ValueError("one label per TransferCurves")
+    omega = curves[0].omega
+    if any(not np.array_equal(c.omega, omega) for c in curves):
+        raise ValueError("all curves must share one frequency grid")
+    dims = ("case", "omega")
+    data = {
+        "thesis_eq_10_13": (dims, np.stack([c.thesis for c in curves]),
+                            {"long_name": "omega^2 sum_i |H_ij| (eq 10.13, FDA.m, literal)",
+                             "units": "mixed (m and rad per N or N m, times s^-2)"}),
+    }
+    for name in ("point", "synchronous"):
+        z = np.stack([getattr(c, name) for c in curves])
+        data[f"{name}_abs"] = (dims, np.abs(z), {"units": "m s-2 N-1"})
+        data[f"{name}_phase"] = (dims, np.angle(z), {"units": "rad"})
+    coords = {"omega": ("omega", omega, {"units": "rad s-1"}),
+              "case": ("case", list(labels)),
+              "station": ("case", [c.station for c in curves], {"units": "m"}),
+              "load_at": ("case", [c.load_at for c in curves], {"units": "m"})}
+    if values is not None:
+        coords["value"] = ("case", [float(v) for v in values])
+    return xr.Dataset(data, coords=coords,
+                      attrs={"title": "floatroad frequency response (thesis §10)",
+                             "parameter": parameter or ""})

@@ -39,6 +39,13 @@ def test_fda_json_one_curve_per_value_with_peaks(capsys, tmp_path) -> None:
     rows = (tmp_path / "fda_curves.csv").read_text().splitlines()
     assert len(rows) == 401 and rows[0].startswith("omega_rad_s,thesis[c_intermediate=1000]")
     assert not list(tmp_path.glob("*.tmp"))
+    import xarray as xr
+    with xr.open_dataset(tmp_path / "fda_curves.nc", engine="h5netcdf") as ds:
+        assert ds["point_abs"].shape == (2, 400)
+        assert list(ds["value"].values) == [1e3, 1e5]
+        assert ds["point_abs"].attrs["units"] == "m s-2 N-1"
+        peak = float(ds["point_abs"].isel(case=0).max())
+        assert peak == pytest.approx(out["curves"][0]["point"]["peak_amplitude"], rel=1e-12)
 
 
 @pytest.mark.parametrize("argv, field", [

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import json
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -15,9 +14,11 @@ from floatroad_runtime.cli._common import add_config_arguments, config_from_args
 from floatroad_runtime.frequency import (
     frequency_grid,
     transfer_curves,
+    transfer_dataset,
     tuned_road,
     tuning_parameters,
 )
+from floatroad_runtime.io import write_atomic, write_text_atomic
 from floatroad_runtime.modal import modes
 from floatroad_runtime.model import Model
 from floatroad_runtime.resonance import critical_modes
@@ -56,21 +57,20 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--load-at", type=float, metavar="X",
                    help="position of the unit point load [m] (default: the station)")
     p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
-    p.add_argument("--out", metavar="DIR", help="write PNG plots and fda_curves.csv into DIR")
+    p.add_argument("--out", metavar="DIR", help="write PNG plots, fda_curves.csv and "
+                   "fda_curves.nc (xarray/NetCDF) into DIR")
     p.set_defaults(func=run)
 
 
-def _write_csv(path: Path, omega: np.ndarray, results: list) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(suffix=".csv.tmp", dir=path.parent)
-    with os.fdopen(fd, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["omega_rad_s"] + [f"{name}[{label}]" for label, _, tc in results
-                                      for name in CURVES])
-        cols = [np.abs(getattr(tc, name)) for _, _, tc in results for name in CURVES]
-        for k, om in enumerate(omega):
-            w.writerow([f"{om:.8g}"] + [f"{c[k]:.8e}" for c in cols])
-    os.replace(tmp, path)
+def _write_csv(path: Path, omega: np.ndarray, results: list) -> Path:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["omega_rad_s"] + [f"{name}[{label}]" for label, _, tc in results
+                                  for name in CURVES])
+    cols = [np.abs(getattr(tc, name)) for _, _, tc in results for name in CURVES]
+    for k, om in enumerate(omega):
+        w.writerow([f"{om:.8g}"] + [f"{c[k]:.8e}" for c in cols])
+    return write_text_atomic(path, buf.getvalue())
 
 
 def run(args: argparse.Namespace) -> int:
@@ -111,7 +111,11 @@ def run(args: argparse.Namespace) -> int:
                 folder / fname, f"{config.road.name}: {title}", ylabel,
                 sorted({c.omega for _, crit, _ in results for c in crit}))))
         _write_csv(folder / "fda_curves.csv", omega, results)
-        out["figures"] = figures + [str(folder / "fda_curves.csv")]
+        ds = transfer_dataset([r[2] for r in results], [r[0] for r in results], args.param,
+                              args.values)
+        write_atomic(folder / "fda_curves.nc", lambda p: ds.to_netcdf(p, engine="h5netcdf"))
+        out["figures"] = figures
+        out["files"] = [str(folder / "fda_curves.csv"), str(folder / "fda_curves.nc")]
     if args.json:
         print(json.dumps(out))
         return 0
@@ -127,6 +131,6 @@ def run(args: argparse.Namespace) -> int:
     if any(not s for c in curves_json for s in c["critical_modes_stable"]):
         print("note: a road with an unstable mode has no steady state; its H(omega) is still "
               "the transfer of the model but not an observable amplitude (docs/frequency.md)")
-    for f in out.get("figures", []):
+    for f in out.get("figures", []) + out.get("files", []):
         print(f"wrote {f}")
     return 0
