@@ -14,7 +14,8 @@ import scipy.linalg as sl
 
 from floatroad_runtime.model import Model
 
-#: |Re(lambda)| below this (relative to |lambda|) counts as undamped, not unstable
+#: Re(lambda) below this, relative to the largest |lambda| of the system, counts as zero
+#: (rigid-body modes of a mechanism, undamped modes), not as unstable
 STABILITY_TOLERANCE = 1e-9
 
 
@@ -29,6 +30,8 @@ class Mode:
 
     lam: complex
     shape: np.ndarray
+    #: |Re lambda| below this counts as zero (round-off of the eigen-solver), 1/s
+    zero_tolerance: float = 0.0
 
     @property
     def omega_thesis(self) -> complex:
@@ -55,7 +58,7 @@ class Mode:
 
     @property
     def stable(self) -> bool:
-        return bool(self.lam.real <= STABILITY_TOLERANCE * max(abs(self.lam), 1.0))
+        return bool(self.lam.real <= self.zero_tolerance)
 
     def as_dict(self) -> dict[str, float | bool]:
         om = self.omega_thesis
@@ -78,12 +81,13 @@ def modes(model: Model) -> list[Mode]:
     """All modes, sorted by damped frequency |Im lambda| then by Re lambda."""
     lam, vec = sl.eig(state_matrix(model))
     n = model.n_dofs
+    tol = STABILITY_TOLERANCE * max(float(np.max(np.abs(lam))), 1.0)
     keep = lam.imag <= 0
     out = []
     for value, v in zip(lam[keep], vec[:, keep].T, strict=True):
         shape = v[:n]
         scale = shape[np.argmax(np.abs(shape))]
-        out.append(Mode(complex(value), shape / scale if abs(scale) > 0 else shape))
+        out.append(Mode(complex(value), shape / scale if abs(scale) > 0 else shape, tol))
     return sorted(out, key=lambda m: (abs(m.lam.imag), m.lam.real))
 
 

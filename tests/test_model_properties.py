@@ -55,3 +55,9 @@ def test_assembly_of_10000_pontoons_is_linear_size():
     data["road"]["n_pontoons"] = 10_000
     model = Model(parse_config(data).road)
     assert model.K.nnz < 40 * model.n_dofs
+
+
+def test_joints_only_zero_modes_are_not_reported_unstable():
+    """thesis-n5-joints is a mechanism without foundation: its zero modes are round-off, not
+    instabilities (§6.2.1, omega_{0,5} ~ 0)."""
+    assert all(m.stable for m in modes(Model(load_preset("thesis-n5-joints").road)))
