@@ -15,8 +15,9 @@ import scipy.linalg as sl
 from floatroad_runtime.model import Model
 
 #: Re(lambda) below this, relative to the largest |lambda| of the system, counts as zero
-#: (rigid-body modes of a mechanism, undamped modes), not as unstable
 STABILITY_TOLERANCE = 1e-9
+#: |lambda| below this, relative to the largest |lambda|, is a rigid-body mode
+RIGID_TOLERANCE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -30,8 +31,8 @@ class Mode:
 
     lam: complex
     shape: np.ndarray
-    #: |Re lambda| below this counts as zero (round-off of the eigen-solver), 1/s
-    zero_tolerance: float = 0.0
+    #: largest |lambda| of the system [1/s], the scale for round-off decisions
+    scale: float = 1.0
 
     @property
     def omega_thesis(self) -> complex:
@@ -58,7 +59,13 @@ class Mode:
 
     @property
     def stable(self) -> bool:
-        return bool(self.lam.real <= self.zero_tolerance)
+        return bool(self.lam.real <= STABILITY_TOLERANCE * self.scale or self.is_rigid)
+
+    @property
+    def is_rigid(self) -> bool:
+        """A rigid-body mode of a mechanism (lambda = 0 up to the eigen-solver's round-off,
+        which is ~sqrt(eps) for the Jordan block of a zero eigenvalue)."""
+        return bool(abs(self.lam) <= RIGID_TOLERANCE * self.scale)
 
     def as_dict(self) -> dict[str, float | bool]:
         om = self.omega_thesis
@@ -81,13 +88,13 @@ def modes(model: Model) -> list[Mode]:
     """All modes, sorted by damped frequency |Im lambda| then by Re lambda."""
     lam, vec = sl.eig(state_matrix(model))
     n = model.n_dofs
-    tol = STABILITY_TOLERANCE * max(float(np.max(np.abs(lam))), 1.0)
+    scale = max(float(np.max(np.abs(lam))), 1.0)
     keep = lam.imag <= 0
     out = []
     for value, v in zip(lam[keep], vec[:, keep].T, strict=True):
         shape = v[:n]
-        scale = shape[np.argmax(np.abs(shape))]
-        out.append(Mode(complex(value), shape / scale if abs(scale) > 0 else shape, tol))
+        top = shape[np.argmax(np.abs(shape))]
+        out.append(Mode(complex(value), shape / top if abs(top) > 0 else shape, scale))
     return sorted(out, key=lambda m: (abs(m.lam.imag), m.lam.real))
 
 

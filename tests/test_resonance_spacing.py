@@ -156,7 +156,7 @@ def test_rigid_body_modes_are_neither_unstable_nor_critical() -> None:
     a (meaningless, 1e10 m) critical spacing."""
     road = load_preset("thesis-n5-joints").road
     mode_list = modes(Model(road))
-    assert any(not m.stable for m in mode_list)            # the noise the filter is for
+    assert any(m.is_rigid and m.stable for m in mode_list)  # round-off zero modes
     diag = diagnose_instability(road, mode_list)
     assert diag.unstable == [] and diag.n_rigid_body > 0
     assert "mechanism" in diag.summary()
