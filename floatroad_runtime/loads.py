@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.sparse as sps
 
 from floatroad_runtime.model import Model, pontoon_dofs
 from floatroad_runtime.traffic import Axles, Traffic
@@ -62,7 +63,20 @@ class LoadEvaluator:
             ev = np.union1d(ev, self.axles.start_times + self.boundaries[-2])
         return ev
 
-    def __call__(self, t: np.ndarray) -> np.ndarray:
+    @property
+    def basis(self) -> np.ndarray:
+        """E (2N x n_dofs): rows e0_i and e1_i with b(x) = e0_i + xi e1_i on pontoon i."""
+        n = self.model.road.n_pontoons
+        E = np.zeros((2 * n, self.model.n_dofs))
+        for j in range(2):
+            d = self.table.dofs[:, j]
+            ok = d >= 0
+            E[np.flatnonzero(ok), d[ok]] = self.table.c0[ok, j]
+            E[n + np.flatnonzero(ok), d[ok]] = self.table.c1[ok, j]
+        return E
+
+    def weights(self, t: np.ndarray) -> sps.csr_matrix:
+        """S (len(t) x 2N), sparse, with F(t) = S @ basis: axle loads P and P xi per pontoon."""
         t = np.atleast_1d(np.asarray(t, dtype=float))
         road = self.model.road
         x = self.axles.positions(t, road.total_length)
@@ -73,11 +87,11 @@ class LoadEvaluator:
             since_entry = t[rows] - self.axles.start_times[axle]
             last = idx == road.n_pontoons - 1
             weight = np.where(last & (since_entry < self.boundaries[-2]), 0.0, weight)
-        n_dofs = self.model.n_dofs
-        out = np.zeros(t.size * n_dofs + 1)
-        for j in range(2):
-            d = self.table.dofs[idx, j]
-            val = weight * (self.table.c0[idx, j] + xi * self.table.c1[idx, j])
-            flat = np.where(d >= 0, rows * n_dofs + d, t.size * n_dofs)
-            out += np.bincount(flat, weights=val, minlength=out.size)
-        return out[:-1].reshape(t.size, n_dofs)
+        n = road.n_pontoons
+        return sps.coo_matrix((np.concatenate([weight, weight * xi]),
+                               (np.concatenate([rows, rows]), np.concatenate([idx, n + idx]))),
+                              shape=(t.size, 2 * n)).tocsr()
+
+    def __call__(self, t: np.ndarray) -> np.ndarray:
+        """F at times t, shape (len(t), n_dofs)."""
+        return self.weights(t) @ self.basis

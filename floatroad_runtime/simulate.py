@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.linalg as sl
 import scipy.signal as ss
+import scipy.sparse as sps
 from scipy.integrate import solve_ivp
 
 from floatroad_runtime.errors import InputError
@@ -154,12 +155,11 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
     events = _snap(loads.events(), t)
     log.info("simulating %s, %s: %d steps, %d load events, method %s", model.road.name,
              traffic.label, t.size - 1, events.size, method)
-    F = loads(t)
-    if events.size:  # right-hand limits at grid points that coincide with events
-        on = np.isin(t, events)
-        F[on] = loads(t[on] + 1e-9 * max(1.0, t[-1]))
+    # load at the grid points; right-hand limits where a grid point coincides with an event
+    t_load = np.where(np.isin(t, events), t + 1e-9 * max(1.0, t[-1]), t)
+    S = loads.weights(t_load)
     if method == "exact":
-        y, v, ey, ev, stats = _exact(model, loads, t, events, F)
+        y, v, ey, ev, stats = _exact(model, loads, t, events, S)
     elif method == "scipy":
         y, v, ey, ev, stats = _scipy(model, loads, t, events, settings or ScipySettings())
     elif method == "newmark":
@@ -168,7 +168,7 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
     else:
         from floatroad_runtime.idas import integrate_idas
         y, v, ey, ev, stats = integrate_idas(model, loads, t, events, settings or IdasSettings())
-    a = _accelerations(model, F, y, v)
+    a = _accelerations(model, S @ loads.basis, y, v)
     am, ap = _event_accelerations(model, loads, events, ey, ev)
     return SimulationResult(model, traffic, method, t, y, v, a, events, ey, ev, am, ap,
                             thesis_literal, stats)
@@ -205,7 +205,7 @@ def modal_basis(model: Model) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
 
 
 def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray,
-           F_grid: np.ndarray):
+           S: sps.csr_matrix):
     """Modal first-order hold. A grid step without an event inside or at its ends is "clean":
     its load is linear between the grid values. Steps touching an event are split at the events
     and each piece is integrated on its own; all pieces are carried to the step end."""
@@ -214,11 +214,14 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     dt = t[1] - t[0]
     p1, p2 = _phi(lam * dt, dt)
     pole = np.exp(lam * dt)
-    # U_k = (phi1 W) F_k + (phi2 W) (F_k+1 - F_k)/dt, in real arithmetic
+    # U_k = (phi1 W) F_k + (phi2 W) (F_k+1 - F_k)/dt
     B0 = W.T * (p1 - p2 / dt)
     B1 = W.T * (p2 / dt)
-    U = (F_grid[:-1] @ B0.real + F_grid[1:] @ B1.real) \
-        + 1j * (F_grid[:-1] @ B0.imag + F_grid[1:] @ B1.imag)
+    # F_k = S_k E: project the per-pontoon basis once, then sparse x dense in real arithmetic
+    E = loads.basis
+    G0, G1 = E @ B0, E @ B1
+    S0, S1 = S[:-1], S[1:]
+    U = (S0 @ G0.real + S1 @ G1.real) + 1j * (S0 @ G0.imag + S1 @ G1.imag)
     # steps touching an event
     ev_step = np.searchsorted(t, events, side="right") - 1
     dirty = np.unique(np.concatenate([ev_step, ev_step - (np.isin(events, t))]))
