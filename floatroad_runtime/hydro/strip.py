@@ -1,0 +1,180 @@
+"""Rigid floating strip in finite depth by eigenfunction matching (``method="strip"``).
+
+The boundary-value problem of thesis §8.1 / App. IV.1-IV.11, solved for a *rigid* strip: a
+rectangle of length L0 and draft ``s = rho_0 h / rho`` floats on water of depth H0; Laplace's
+equation (IV.1), impervious bottom (IV.2), linearised free surface ``phi_y = (omega^2/g) phi``
+(IV.3-IV.4, IV.10) and, on the wetted hull, ``d phi/dn = V . n`` for heave and pitch. Time factor
+``exp(i omega t)``; outgoing waves ``exp(-i k0 |x|)``.
+
+Fluid regions: two exterior regions ``|x| > a`` (``a = L0/2``) expanded in the free-surface
+eigenfunctions ``cos(kappa_n (y + H))`` (``kappa_0 = i k0``, ``kappa_n tan(kappa_n H) = -K``) and
+one interior region under the hull expanded in ``cos(m pi (y + H)/(H - s))`` plus a particular
+solution. Potential and horizontal velocity are matched at ``x = a``; heave (symmetric) and pitch
+(antisymmetric) are solved on the half domain. The thesis' mass-only "membrane" (eq IV.6, which
+lets the wetted surface deform) is replaced by the rigid-body condition; see docs/hydro.md.
+
+Coefficients are per metre of strip width (2D): ``a33`` [kg/m], ``b33`` [Ns/m/m], ``a55``
+[kg m^2/m], ``b55`` [N m s/m], pitch about the centre at the still-water level.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+
+from floatroad_runtime.hydro.dispersion import evanescent_roots, wavenumber
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class StripSolution:
+    """Radiation solution of one frequency (per metre width).
+
+    Attributes
+    ----------
+    omega : rad/s;  k0 : propagating wavenumber [1/m]
+    a33, b33 : heave added mass [kg/m] and damping [N s/m per m width]
+    a55, b55 : pitch added inertia [kg m^2/m] and damping [N m s/rad per m width], about the
+        centre of the strip at the still-water level
+    amp_heave, amp_pitch : complex far-field amplitude ``A0`` of ``phi ~ A0 Z0(y) exp(-i k0 (x-a))``
+        on the right (``x > a``) for unit heave velocity / unit pitch rate; ``Z0`` normalised so
+        that ``int Z0^2 dy = 1``
+    n_modes : truncation N_m
+    """
+
+    omega: float
+    k0: float
+    a33: float
+    b33: float
+    a55: float
+    b55: float
+    amp_heave: complex
+    amp_pitch: complex
+    n_modes: int
+    length: float
+    draft: float
+    depth: float
+    water_density: float
+
+    @property
+    def radiated_power_heave(self) -> float:
+        """Mean power radiated to both sides for unit heave velocity [W/m] (both far fields)."""
+        return float(self.water_density * self.omega * self.k0 * abs(self.amp_heave) ** 2)
+
+    @property
+    def radiated_power_pitch(self) -> float:
+        """Mean power radiated to both sides for unit pitch rate [W/m]."""
+        return float(self.water_density * self.omega * self.k0 * abs(self.amp_pitch) ** 2)
+
+
+def _sinc_int(z: np.ndarray, h: float) -> np.ndarray:
+    """``int_0^h cos(z u) du = sin(z h)/z`` with the removable singularity at ``z = 0``."""
+    z = np.asarray(z, dtype=complex)
+    small = np.abs(z * h) < 1e-6
+    safe = np.where(small, 1.0, z)
+    return np.where(small, h * (1 - (z * h) ** 2 / 6), np.sin(safe * h) / safe)
+
+
+def solve_strip(omega: float, length: float, draft: float, depth: float, n_modes: int = 80,
+                water_density: float = 1000.0, g: float = 9.81,
+                pivot_height: float = 0.0) -> StripSolution:
+    """Heave and pitch radiation of a rigid rectangular strip by eigenfunction matching.
+
+    Parameters
+    ----------
+    omega : float
+        Radian frequency [rad/s].
+    length, draft, depth : float
+        Strip length L0, draft s = rho_0 h/rho and water depth H0 [m]; ``0 <= s < H0``.
+    n_modes : int
+        N_m, number of evanescent modes in each region (the interior uses the same number).
+    pivot_height : float
+        Height of the pitch axis above the still-water level [m] (affects only the side walls).
+    """
+    if not (omega > 0 and length > 0 and depth > 0 and 0 <= draft < depth):
+        raise ValueError(f"need omega, length, depth > 0 and 0 <= draft < depth; got omega={omega}, "
+                         f"length={length}, draft={draft}, depth={depth}")
+    rho, H, s, a = water_density, depth, draft, 0.5 * length
+    h1 = H - s
+    K = omega**2 / g
+    k0 = wavenumber(omega, H, g)
+    n = int(n_modes)
+    kap = np.concatenate(([1j * k0], evanescent_roots(K, H, n)))       # exterior, N+1
+    norm = np.sqrt(H / 2 + np.sin(2 * kap * H) / (4 * kap))            # int_0^H cos^2
+    lam = np.arange(n + 1) * np.pi / h1                                  # interior, N+1
+    eps = np.where(lam == 0, 1.0, 0.5)
+
+    # I[n, m] = int_0^{h1} Z_n(u) cos(lam_m u) du, Z_n = cos(kap_n u)/norm_n, u = y + H.
+    I_nm = 0.5 * (_sinc_int(kap[:, None] - lam[None, :], h1)
+                  + _sinc_int(kap[:, None] + lam[None, :], h1)) / norm[:, None]
+    # Gauss-Legendre rules for the remaining integrals.
+    nq = 2 * n + 60
+    xg, wg = np.polynomial.legendre.leggauss(nq)
+    ug, wu = 0.5 * h1 * (xg + 1), 0.5 * h1 * wg                          # [0, h1]
+    Z_g = np.cos(kap[:, None] * ug[None, :]) / norm[:, None]
+    if s > 0:
+        us, ws = h1 + 0.5 * s * (xg + 1), 0.5 * s * wg                   # [h1, H] (wetted side)
+        Z_s = np.cos(kap[:, None] * us[None, :]) / norm[:, None]
+    J2 = np.where(lam == 0, h1**3 / 3, 2 * h1 * (-1.0) ** np.arange(n + 1)
+                  / np.where(lam == 0, 1.0, lam) ** 2)                   # int u^2 cos(lam u)
+    sign = (-1.0) ** np.arange(n + 1)
+    lam1 = np.where(lam == 0, 1.0, lam)
+
+    def solve(P: np.ndarray, Rp: np.ndarray, D: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        M = np.zeros((2 * n + 2, 2 * n + 2), dtype=complex)
+        M[: n + 1, : n + 1] = I_nm.T                      # continuity, projected on cos(lam_m u)
+        M[: n + 1, n + 1:] = -np.diag(eps * h1)
+        M[n + 1:, : n + 1] = -np.diag(kap)                # x-velocity, projected on Z_n
+        M[n + 1:, n + 1:] = -I_nm * D[None, :]
+        sol = np.linalg.solve(M, np.concatenate((P, Rp)))
+        return sol[: n + 1], sol[n + 1:]
+
+    # Heave, unit upward velocity: phi_p = ((y+H)^2 - x^2)/(2 h1).
+    P3 = (J2 - a**2 * h1 * (lam == 0)) / (2 * h1)
+    R3 = -(a / h1) * I_nm[:, 0]
+    D3 = np.where(lam == 0, 0.0, lam * np.tanh(lam * a))
+    A3, C3 = solve(P3, R3, D3)
+    bottom3 = (h1**2 * a - a**3 / 3) / (2 * h1) + C3[0] * a + np.sum(
+        (C3 * sign * np.tanh(lam * a) / lam1)[1:])
+    f33 = -2 * bottom3                                   # int phi n_3 dS over the hull
+
+    # Pitch, unit counter-clockwise rate about (0, pivot): phi_p = x((y+H)^2 - x^2/3)/(2 h1).
+    P5 = a * (J2 - a**2 / 3 * h1 * (lam == 0)) / (2 * h1)
+    Q2 = Z_g @ (wu * ug**2)
+    R5 = (Q2 - a**2 * I_nm[:, 0]) / (2 * h1)
+    y_r = pivot_height
+    if s > 0:
+        R5 = R5 + Z_s @ (ws * (-(us - H - y_r)))             # side wall: V.n = -(y - y_r)
+    coth = 1 / np.tanh(np.where(lam == 0, 1.0, lam) * a)
+    D5 = np.where(lam == 0, 1 / a, lam * coth)
+    A5, C5 = solve(P5, R5, D5)
+    bottom5 = (h1**2 * a**3 / 3 - a**5 / 15) / (2 * h1) + C5[0] * a**2 / 3 + np.sum(
+        (C5 * sign * (a * coth / lam1 - 1 / lam1**2))[1:])
+    f55 = -2 * bottom5
+    if s > 0:
+        f55 = f55 - 2 * np.sum(ws * (us - H - y_r) * (A5 @ Z_s))
+
+    sol = StripSolution(
+        omega=float(omega), k0=float(k0),
+        a33=float(-rho * f33.real), b33=float(omega * rho * f33.imag),
+        a55=float(-rho * f55.real), b55=float(omega * rho * f55.imag),
+        amp_heave=complex(A3[0]), amp_pitch=complex(A5[0]), n_modes=n,
+        length=float(length), draft=float(draft), depth=float(depth),
+        water_density=float(rho))
+    logger.debug("strip omega=%.4f: a33=%.4g b33=%.4g a55=%.4g b55=%.4g", omega, sol.a33,
+                 sol.b33, sol.a55, sol.b55)
+    return sol
+
+
+def heave_response(sol: StripSolution, q0: float, body_mass: float, g: float = 9.81) -> complex:
+    """Downward deflection [m] of the rigid strip under the uniform pressure ``q0 exp(i omega t)``.
+
+    Solves ``(rho g L - omega^2 (m + a33) + i omega b33) w = q0 L`` per metre width, the rigid-body
+    counterpart of eqs IV.6 and 8.4 (``m = rho_0 h L`` is the strip mass per metre width).
+    """
+    L, w = sol.length, sol.omega
+    Z = sol.water_density * g * L - w**2 * (body_mass + sol.a33) + 1j * w * sol.b33
+    return complex(q0 * L / Z)
