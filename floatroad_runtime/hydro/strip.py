@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -70,6 +71,15 @@ class StripSolution:
         return float(self.water_density * self.omega * self.k0 * abs(self.amp_pitch) ** 2)
 
 
+@lru_cache(maxsize=32)
+def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Gauss-Legendre nodes and weights on [-1, 1] (cached; they only depend on N_m)."""
+    x, w = np.polynomial.legendre.leggauss(n)
+    x.setflags(write=False)
+    w.setflags(write=False)
+    return x, w
+
+
 def _sinc_int(z: np.ndarray, h: float) -> np.ndarray:
     """``int_0^h cos(z u) du = sin(z h)/z`` with the removable singularity at ``z = 0``."""
     z = np.asarray(z, dtype=complex)
@@ -95,8 +105,8 @@ def solve_strip(omega: float, length: float, draft: float, depth: float, n_modes
         Height of the pitch axis above the still-water level [m] (affects only the side walls).
     """
     if not (omega > 0 and length > 0 and depth > 0 and 0 <= draft < depth):
-        raise ValueError(f"need omega, length, depth > 0 and 0 <= draft < depth; got omega={omega}, "
-                         f"length={length}, draft={draft}, depth={depth}")
+        raise ValueError("need omega, length, depth > 0 and 0 <= draft < depth; got "
+                         f"omega={omega}, length={length}, draft={draft}, depth={depth}")
     rho, H, s, a = water_density, depth, draft, 0.5 * length
     h1 = H - s
     K = omega**2 / g
@@ -112,7 +122,7 @@ def solve_strip(omega: float, length: float, draft: float, depth: float, n_modes
                   + _sinc_int(kap[:, None] + lam[None, :], h1)) / norm[:, None]
     # Gauss-Legendre rules for the remaining integrals.
     nq = 2 * n + 60
-    xg, wg = np.polynomial.legendre.leggauss(nq)
+    xg, wg = _gauss_legendre(nq)
     ug, wu = 0.5 * h1 * (xg + 1), 0.5 * h1 * wg                          # [0, h1]
     Z_g = np.cos(kap[:, None] * ug[None, :]) / norm[:, None]
     if s > 0:
