@@ -7,8 +7,8 @@ frequency-dependent added mass comes from the radiation problem and the scalar e
 ``f(omega) = omega^2 (m + a(omega)) - k = 0``
 
 is solved for each mode family (per metre of width) by the fixed-point iteration
-``omega <- sqrt(k/(m + a(omega)))`` (it contracts because ``a`` varies slowly with omega), with a
-bracketing Brent solve as fall-back:
+``omega <- sqrt(k/(m + a(omega)))`` (it contracts because ``a`` varies slowly with omega),
+accelerated by secant steps, with a bracketing Brent solve as fall-back:
 
 =========== ========================= ===================================== =================
 family      k                         m                                     a(omega)
@@ -86,16 +86,27 @@ def natural_frequency(family: str, length: float, width: float, height: float, d
         return w**2 * (m + a) / k - 1.0
 
     k, m, _, _ = _family(coeffs(1.0), family, length, height, density, water_density, g)
-    w0 = np.sqrt(k / m)   # no added mass: upper estimate
+
+    def step(w: float) -> float:
+        _, _, a, _ = _family(coeffs(w), family, length, height, density, water_density, g)
+        return float(np.sqrt(k / (m + a))) - w
+
+    # Fixed point accelerated by the secant method; plain fixed-point steps as safeguard.
+    x0 = float(np.sqrt(k / m))          # no added mass: upper estimate
+    r0 = step(x0)
+    x1 = x0 + r0
+    r1 = step(x1)
     for _ in range(60):
-        _, _, a, _ = _family(coeffs(w0), family, length, height, density, water_density, g)
-        w1 = np.sqrt(k / (m + a))
-        if abs(w1 - w0) <= xtol * w1:
-            w0 = w1
+        if abs(r1) <= xtol * x1:
             break
-        w0 = w1
+        x2 = x1 - r1 * (x1 - x0) / (r1 - r0) if r1 != r0 else x1 + r1
+        if not (np.isfinite(x2) and x2 > 0):
+            x2 = x1 + r1
+        x0, r0, x1 = x1, r1, x2
+        r1 = step(x1)
     else:  # pragma: no cover - not met for physical added masses
-        w0 = brentq(f, *bracket, xtol=xtol)
+        x1 = brentq(f, *bracket, xtol=xtol)
+    w0 = x1
     c = coeffs(w0)
     k, m, a, b = _family(c, family, length, height, density, water_density, g)
     m_f, c_d = {"heave": (c.m_f_heave, c.c_d_heave),
