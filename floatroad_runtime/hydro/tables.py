@@ -1,0 +1,164 @@
+"""Period tables of m_f, c_d, k_d per method (thesis Figs 8.2-8.4, 8.10-8.12, 9.5-9.6 equivalents).
+
+``METHODS`` maps a method name to a function with the signature of :func:`strip_tables`; adding a
+method (for instance ``bem``) is one entry. Every table holds the arrays ``period_s, m_f_heave,
+c_d_heave, m_f_pitch, c_d_pitch`` (pitch = closing pontoon about its hinge, the thesis' "closed
+body"), ``m_f_pitch_centre, c_d_pitch_centre`` (intermediate pontoon), ``k_d_heave``
+(``Re Kappa``, eq 8.5), plus ``natural_frequency``, ``convergence`` and ``energy_residual``.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from floatroad_runtime.hydro.natural_frequency import FAMILIES, natural_frequency
+from floatroad_runtime.hydro.radiation import convert, draft_of
+from floatroad_runtime.hydro.strip import heave_response, solve_strip
+from floatroad_runtime.hydro.thesis_port import ThesisOptions, wavediffraction
+
+logger = logging.getLogger(__name__)
+
+#: Periods of the thesis' convergence study (§8.1, Fig. 8.2).
+CONVERGENCE_PERIODS = (1.5, 2.0, 4.0)
+#: N_m values of the convergence table.
+CONVERGENCE_MODES = (10, 20, 50, 80, 100)
+
+
+@dataclass(frozen=True)
+class Pontoon:
+    """Pontoon and water (defaults: thesis §8.1 and Fig. V.2; depth 1.1 m as in §8.1)."""
+
+    length: float = 3.5
+    width: float = 5.4
+    height: float = 1.6
+    density: float = 102.5
+    depth: float = 1.1
+    water_density: float = 1000.0
+    g: float = 9.81
+    q0: float = 1000.0
+
+
+def strip_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
+    """Tables for ``method="strip"`` (rigid strip, eigenfunction matching)."""
+    s = draft_of(p.height, p.density, p.water_density)
+    mass = p.density * p.height * p.length
+    cols: dict[str, list] = {k: [] for k in (
+        "m_f_heave", "c_d_heave", "m_f_pitch", "c_d_pitch", "m_f_pitch_centre",
+        "c_d_pitch_centre", "k_d_heave", "w_mid_abs", "energy_residual")}
+    for T in periods:
+        om = 2 * np.pi / T
+        sol = solve_strip(om, p.length, s, p.depth, n_modes, p.water_density, p.g)
+        c = convert(sol, p.width, p.height)
+        w = heave_response(sol, p.q0, mass, p.g)
+        kappa = p.width * p.q0 / w                                       # eq 8.5, rigid strip
+        p_in = 0.5 * np.real(p.q0 * p.length * np.conj(1j * om * w))    # load power [W/m]
+        p_rad = sol.radiated_power_heave * abs(om * w) ** 2
+        for k, v in (("m_f_heave", c.m_f_heave), ("c_d_heave", c.c_d_heave),
+                     ("m_f_pitch", c.m_f_pitch_hinge), ("c_d_pitch", c.c_d_pitch_hinge),
+                     ("m_f_pitch_centre", c.m_f_pitch_centre),
+                     ("c_d_pitch_centre", c.c_d_pitch_centre), ("k_d_heave", kappa.real),
+                     ("w_mid_abs", abs(w)), ("energy_residual", p_rad / p_in - 1)):
+            cols[k].append(float(v))
+    out = {k: np.array(v) for k, v in cols.items()}
+    out["period_s"] = np.asarray(periods, dtype=float)
+    args = (p.length, p.width, p.height, p.density, p.depth, p.water_density, p.g, n_modes)
+    out["natural_frequency"] = {}
+    for fam in FAMILIES:
+        r = natural_frequency(fam, *args)
+        out["natural_frequency"][fam] = {"period_s": r.period, "omega": r.omega, "m_f": r.m_f,
+                                         "c_d": r.c_d, "damping_ratio": r.damping_ratio}
+    conv = {}
+    for T in CONVERGENCE_PERIODS:
+        om = 2 * np.pi / T
+        conv[str(T)] = [abs(heave_response(
+            solve_strip(om, p.length, s, p.depth, nm, p.water_density, p.g), p.q0, mass, p.g))
+            for nm in CONVERGENCE_MODES]
+    out["convergence"] = {"n_modes": list(CONVERGENCE_MODES), "w_mid_abs_m": conv}
+    return out
+
+
+def _thesis_point(T: float, p: Pontoon, load: str, n_modes: int):
+    return wavediffraction(T, depth=p.depth, length=p.length, width=p.width, height=p.height,
+                           density=p.density, water_density=p.water_density, q0=p.q0, load=load,
+                           options=ThesisOptions(n_modes=n_modes, g=p.g))
+
+
+def thesis_intersection(p: Pontoon, load: str = "uniform", n_modes: int = 80,
+                        scan: np.ndarray | None = None) -> float | None:
+    """Thesis §9.2.1 "intersection": period where the port's k_d meets the static stiffness.
+
+    Static stiffness: ``rho g B`` (heave, eq 9.3), ``rho g B L^2/3`` (triangular load, closing
+    pontoon), ``rho g B L^2/12`` (trapezoidal). Returns the first crossing found by scanning
+    ``scan`` (default 1.5-4 s) and refining with Brent's method, or ``None``.
+    """
+    k_static = p.water_density * p.g * p.width * {
+        "uniform": 1.0, "triangular": p.length**2 / 3, "trapezoidal": p.length**2 / 12}[load]
+    grid = np.linspace(1.5, 4.0, 51) if scan is None else scan
+
+    def f(T: float) -> float:
+        return _thesis_point(T, p, load, n_modes).k_d - k_static
+
+    vals = []
+    for T in grid:
+        try:
+            vals.append(f(T))
+        except ValueError:
+            vals.append(np.nan)
+    for i in range(len(grid) - 1):
+        if np.isfinite(vals[i]) and np.isfinite(vals[i + 1]) and vals[i] * vals[i + 1] < 0:
+            return float(brentq(f, grid[i], grid[i + 1], xtol=1e-8))
+    return None
+
+
+def thesis_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
+    """Tables for ``method="thesis"`` (literal port, App. V.4; see :mod:`thesis_port`).
+
+    ``m_f_heave`` is eqs 8.6-8.7 in metres (= ``rho g/omega^2 - rho_0 h``, eq 9.4);
+    ``m_f_pitch`` is the thesis' buoyancy-model equivalent for the closing pontoon (§9.2.1),
+    ``4 rho g L^2/(omega^2 (4L^2 + h^2)) - rho_0 h``; ``m_f_pitch_centre`` the same for an
+    intermediate pontoon, ``rho g L^2/(omega^2 (L^2 + h^2)) - rho_0 h``.
+    """
+    cols: dict[str, list] = {k: [] for k in (
+        "m_f_heave", "c_d_heave", "m_f_pitch", "c_d_pitch", "m_f_pitch_centre",
+        "c_d_pitch_centre", "k_d_heave", "w_mid_abs", "energy_residual")}
+    L, h, rho0h = p.length, p.height, p.density * p.height
+    for T in periods:
+        om = 2 * np.pi / T
+        try:
+            u = _thesis_point(T, p, "uniform", n_modes)
+            tri = _thesis_point(T, p, "triangular", n_modes)
+            trap = _thesis_point(T, p, "trapezoidal", n_modes)
+            row = (u.m_f_eq86, u.c_d, tri.c_d, trap.c_d, u.k_d, abs(u.response_mid))
+        except ValueError as exc:          # d >= 1: the port has no real K2 root
+            logger.warning("thesis method at T=%.3f s: %s", T, exc)
+            row = (np.nan,) * 6
+        rg = p.water_density * p.g
+        vals = {"m_f_heave": row[0], "c_d_heave": row[1], "c_d_pitch": row[2],
+                "c_d_pitch_centre": row[3], "k_d_heave": row[4], "w_mid_abs": row[5],
+                "m_f_pitch": 4 * rg * L**2 / (om**2 * (4 * L**2 + h**2)) - rho0h,
+                "m_f_pitch_centre": rg * L**2 / (om**2 * (L**2 + h**2)) - rho0h,
+                "energy_residual": np.nan}
+        for k, v in vals.items():
+            cols[k].append(float(v))
+    out = {k: np.array(v) for k, v in cols.items()}
+    out["period_s"] = np.asarray(periods, dtype=float)
+    out["natural_frequency"] = {}
+    for fam, load in (("heave", "uniform"), ("pitch_hinge", "triangular"),
+                      ("pitch_centre", "trapezoidal")):
+        T = thesis_intersection(p, load, n_modes)
+        out["natural_frequency"][fam] = {"period_s": T}
+    conv = {}
+    for T in CONVERGENCE_PERIODS:
+        conv[str(T)] = [abs(_thesis_point(T, p, "uniform", nm).response_mid)
+                        for nm in CONVERGENCE_MODES]
+    out["convergence"] = {"n_modes": list(CONVERGENCE_MODES), "w_mid_abs_m": conv}
+    return out
+
+
+#: Method name -> table builder ``(periods, Pontoon, n_modes) -> dict``.
+METHODS: dict[str, Callable[..., dict]] = {"thesis": thesis_tables, "strip": strip_tables}
