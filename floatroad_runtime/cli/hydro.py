@@ -1,0 +1,140 @@
+"""``floatroad-sim hydro``: frequency-dependent added mass, damping and stiffness of a pontoon."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from floatroad_runtime.errors import InputError
+
+logger = logging.getLogger(__name__)
+
+DEFAULT_PERIODS = tuple(float(t) for t in np.round(np.arange(1.0, 8.01, 0.25), 2))
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    """Register the ``hydro`` subcommand."""
+    from floatroad_runtime.hydro.tables import METHODS
+
+    p = subparsers.add_parser(
+        "hydro", help="hydrodynamic parameters of a pontoon vs period (thesis §8, §9.2)",
+        description="Added mass m_f, damping c_d and stiffness k_d of a pontoon vs period, the "
+                    "natural-frequency fixed point, the N_m convergence table and the energy "
+                    "balance residual.")
+    p.add_argument("--method", default="strip", help=f"one of {', '.join(METHODS)} "
+                   "(default strip)")
+    p.add_argument("--depth", type=float, default=1.1, help="water depth H0 [m] (default 1.1)")
+    p.add_argument("--length", type=float, default=3.5, help="pontoon length L0 [m]")
+    p.add_argument("--width", type=float, default=5.4, help="pontoon width B [m]")
+    p.add_argument("--height", type=float, default=1.6, help="pontoon height h [m]")
+    p.add_argument("--density", type=float, default=102.5, help="pontoon density rho_0 [kg/m^3]")
+    p.add_argument("--periods", type=float, nargs="+", default=None,
+                   help="periods T_p [s] (default 1.0 to 8.0 in 0.25 s steps)")
+    p.add_argument("--n-modes", type=int, default=80, help="N_m (default 80)")
+    p.add_argument("--json", action="store_true", help="print the results as JSON on stdout")
+    p.add_argument("--out", type=Path, default=None,
+                   help="directory for hydro_<method>.json, .csv and PNG plots")
+    p.set_defaults(func=run)
+    return p
+
+
+def _validate(args) -> None:
+    from floatroad_runtime.hydro.tables import METHODS
+
+    if args.method not in METHODS:
+        raise InputError("--method", args.method, f"one of {', '.join(METHODS)}")
+    for name in ("depth", "length", "width", "height", "density"):
+        v = getattr(args, name)
+        if not (np.isfinite(v) and v > 0):
+            raise InputError(f"--{name}", v, "a positive number")
+    if args.density * args.height / 1000.0 >= args.depth:
+        raise InputError("--depth", args.depth, "deeper than the draft rho_0 h / rho")
+    if args.periods is not None and any(not (np.isfinite(t) and t > 0) for t in args.periods):
+        raise InputError("--periods", args.periods, "positive periods in seconds")
+    if args.n_modes < 5:
+        raise InputError("--n-modes", args.n_modes, "an integer >= 5")
+
+
+def _jsonable(obj):
+    if isinstance(obj, dict):
+        return {k: _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple, np.ndarray)):
+        return [_jsonable(v) for v in obj]
+    if isinstance(obj, (float, np.floating)):
+        return None if not np.isfinite(obj) else float(obj)
+    if isinstance(obj, np.integer):
+        return int(obj)
+    return obj
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+COLUMNS = ("period_s", "m_f_heave", "c_d_heave", "m_f_pitch", "c_d_pitch", "m_f_pitch_centre",
+           "c_d_pitch_centre", "k_d_heave", "w_mid_abs", "energy_residual")
+
+
+def run(args) -> int:
+    """Compute the tables for ``args.method`` and report/write them."""
+    from floatroad_runtime.hydro.tables import METHODS, Pontoon
+
+    _validate(args)
+    periods = np.array(args.periods if args.periods else DEFAULT_PERIODS, dtype=float)
+    pontoon = Pontoon(length=args.length, width=args.width, height=args.height,
+                      density=args.density, depth=args.depth)
+    table = METHODS[args.method](periods, pontoon, n_modes=args.n_modes)
+    result = {"method": args.method, "pontoon": pontoon.__dict__,
+              "units": {"m_f": "kg/m^2", "c_d_heave": "Ns/m/m", "c_d_pitch": "Nms/rad/m",
+                        "k_d": "N/m/m", "period_s": "s"}}
+    result.update(table)
+    result = _jsonable(result)
+    finite = [abs(v) for v in result["energy_residual"] if v is not None]
+    max_res = max(finite) if finite else None
+    result["energy_residual_max"] = max_res
+    if args.out is not None:
+        args.out.mkdir(parents=True, exist_ok=True)
+        _write_atomic(args.out / f"hydro_{args.method}.json", json.dumps(result, indent=1))
+        lines = [",".join(COLUMNS)]
+        for i in range(periods.size):
+            lines.append(",".join("" if result[c][i] is None else f"{result[c][i]:.8g}"
+                                  for c in COLUMNS))
+        _write_atomic(args.out / f"hydro_{args.method}.csv", "\n".join(lines) + "\n")
+        from floatroad_runtime.hydro.plots import plot_tables
+
+        plot_tables(table, args.method, args.out)
+        logger.info("wrote %s", args.out)
+    if args.json:
+        print(json.dumps(result, indent=1))
+        return 0
+    print(f"method={args.method}  H0={args.depth} m  L0={args.length} m")
+    print(f"{'T_p[s]':>7} {'m_f,w':>9} {'c_d,w':>11} {'m_f,th':>9} {'c_d,th':>11} "
+          f"{'m_f,th,i':>9} {'c_d,th,i':>11} {'|w(L/2)|':>10}")
+    for i, T in enumerate(periods):
+        vals = [result[c][i] for c in COLUMNS[1:8] if c != "k_d_heave"]
+        vals.append(result["w_mid_abs"][i])
+        print(f"{T:7.3f} " + " ".join("      nan" if v is None else f"{v:9.4g}" for v in vals))
+    print("natural frequency:")
+    for fam, r in result["natural_frequency"].items():
+        print(f"  {fam:13s} " + "  ".join(f"{k}={v:.5g}" if v is not None else f"{k}=none"
+                                           for k, v in r.items()))
+    conv = result["convergence"]
+    print("convergence |w(L/2)| [m] vs N_m = " + ", ".join(map(str, conv["n_modes"])))
+    for T, vals in conv["w_mid_abs_m"].items():
+        print(f"  T_p={T:>4} s: " + ", ".join(f"{v:.6g}" for v in vals))
+    print(f"energy balance residual max |P_rad/P_in - 1| = "
+          f"{'n/a' if max_res is None else f'{max_res:.2e}'}")
+    return 0

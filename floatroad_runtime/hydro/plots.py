@@ -1,0 +1,68 @@
+"""PNG plots of the hydro tables (thesis Figs 8.3-8.4, 8.12, 9.5-9.6, 9.19 equivalents)."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+
+def _save(fig, path: Path) -> None:
+    """Write the figure atomically (temporary file, then ``os.replace``)."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".png")
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=110, format="png")
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def plot_tables(table: dict, method: str, out_dir: Path) -> list[Path]:
+    """Coefficients vs period and the N_m convergence; returns the written paths."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    T = np.asarray(table["period_s"])
+    fig, ax = plt.subplots(3, 1, figsize=(7, 9), sharex=True)
+    ax[0].plot(T, table["m_f_heave"], "o-", label="m_f,w heave")
+    ax[0].plot(T, table["m_f_pitch"], "s-", label="m_f,theta closing (hinge)")
+    ax[0].plot(T, table["m_f_pitch_centre"], "^-", label="m_f,theta intermediate")
+    ax[0].set_ylabel("m_f [kg/m^2]")
+    ax[1].plot(T, table["c_d_heave"], "o-", label="c_d,w [Ns/m/m]")
+    ax[1].plot(T, table["c_d_pitch"], "s-", label="c_d,theta closing [Nms/rad/m]")
+    ax[1].plot(T, table["c_d_pitch_centre"], "^-", label="c_d,theta intermediate")
+    ax[1].set_ylabel("c_d")
+    ax[1].set_yscale("symlog", linthresh=1e3)
+    ax[2].plot(T, table["k_d_heave"], "o-", label="Re Kappa (eq 8.5) [N/m/m]")
+    ax[2].set_ylabel("k_d")
+    ax[2].set_yscale("symlog", linthresh=1e4)
+    ax[2].set_xlabel("period T_p [s]")
+    for a in ax:
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8)
+    fig.suptitle(f"hydrodynamic parameters, method={method}")
+    fig.tight_layout()
+    paths = [Path(out_dir) / f"hydro_{method}_coefficients.png"]
+    _save(fig, paths[0])
+    plt.close(fig)
+
+    conv = table["convergence"]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for T_key, vals in conv["w_mid_abs_m"].items():
+        ax.semilogy(conv["n_modes"], vals, "o-", label=f"T_p = {T_key} s")
+    ax.set_xlabel("N_m")
+    ax.set_ylabel("|w(L/2)| [m]")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    ax.set_title(f"midpoint deflection vs N_m, method={method}")
+    fig.tight_layout()
+    paths.append(Path(out_dir) / f"hydro_{method}_convergence.png")
+    _save(fig, paths[1])
+    plt.close(fig)
+    return paths
