@@ -53,7 +53,7 @@ def _row(length: float, width: float, height: float, density: float, depth: floa
 def strip_table(lengths: np.ndarray, width: float, height: float, density: float, depth: float,
                 water_density: float = 1000.0, g: float = 9.81,
                 **options) -> dict[str, np.ndarray]:
-    """Natural-frequency coefficients for each pontoon length; keys ``TABLE_KEYS`` and ``length``."""
+    """Natural-frequency coefficients per pontoon length; keys ``TABLE_KEYS`` and ``length``."""
     n_modes = _check_options(options)
     lengths = np.atleast_1d(np.asarray(lengths, dtype=float))
     if np.any(lengths <= 0):

@@ -66,6 +66,7 @@ def strip_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
             cols[k].append(float(v))
     out = {k: np.array(v) for k, v in cols.items()}
     out["period_s"] = np.asarray(periods, dtype=float)
+    out["k_d_static"] = p.water_density * p.g * p.width
     args = (p.length, p.width, p.height, p.density, p.depth, p.water_density, p.g, n_modes)
     out["natural_frequency"] = {}
     for fam in FAMILIES:
@@ -147,6 +148,7 @@ def thesis_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
             cols[k].append(float(v))
     out = {k: np.array(v) for k, v in cols.items()}
     out["period_s"] = np.asarray(periods, dtype=float)
+    out["k_d_static"] = p.water_density * p.g * p.width
     out["natural_frequency"] = {}
     for fam, load in (("heave", "uniform"), ("pitch_hinge", "triangular"),
                       ("pitch_centre", "trapezoidal")):

@@ -172,6 +172,17 @@ def wavediffraction(period: float, depth: float = 1.6, length: float = 3.5, widt
             eta = f2 + C @ xi
 
     x = np.linspace(0.0, length / L, nm + 1)        # Q4: x_end = L0/L = l
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        return _outputs(load, period, x, alpha, kp_a, kp_g, kp_0, k1_a, k1_gd, k2_ad, th, xi, eta,
+                        L, gamma, omega, d, l_char, rank, s_all, width, length, q0,
+                        water_density, opt.g)
+
+
+def _outputs(load, period, x, alpha, kp_a, kp_g, kp_0, k1_a, k1_gd, k2_ad, th, xi, eta, L,
+             gamma, omega, d, l_char, rank, s_all, width, length, q0, water_density,
+             g) -> ThesisResult:
+    """Deflection/rotation, Kappa, k_d, c_d, m_f, R and T as in App. V.4 (overflow of the Q4
+    samples beyond x = L is part of the listing's behaviour and only affects ``*_listing``)."""
     coef = alpha**2 * kp_a / k2_ad                   # psi_0_jj prefactor
     ph_r = np.exp(-1j * alpha[:, None] * (x[None, :] - L))
     ph_l = np.exp(1j * alpha[:, None] * x[None, :])
@@ -179,7 +190,7 @@ def wavediffraction(period: float, depth: float = 1.6, length: float = 3.5, widt
     psi0d = -1j * np.sum((coef * alpha * th)[:, None] * (ph_r * xi[:, None] + ph_l * eta[:, None]),
                          axis=0)
     m_ratio = np.mean(psi0 / psi0d)
-    q_scale = q0 / (water_density * opt.g)
+    q_scale = q0 / (water_density * g)
     mid_r = np.exp(-1j * alpha * (L / 2 - L))
     mid_l = np.exp(1j * alpha * L / 2)
     if load == "uniform":
@@ -199,7 +210,7 @@ def wavediffraction(period: float, depth: float = 1.6, length: float = 3.5, widt
     const = -1 / (gamma * kp_0)
     R = np.sum(1j / (kp_g * k1_gd) * (bracket * xi + const))                       # Q7
     T = np.sum(-1j * np.exp(-1j * gamma * L) / (kp_g * k1_gd) * (bracket * eta + const))
-    logger.debug("thesis port T=%.3f s: d=%.4f L=%.4f H=%.4f rank=%d", period, d, L, H, rank)
+    logger.debug("thesis port T=%.3f s: d=%.4f L=%.4f rank=%d", period, d, L, rank)
     return ThesisResult(
         load=load, period=period, x=x, response=resp, response_mean=complex(np.mean(resp)),
         response_mid=complex(mid), kappa=complex(kappa), k_d=float(kappa.real),
