@@ -90,3 +90,21 @@ def test_port_rejects_unknown_load_and_d_above_one():
         wavediffraction(2.0, load="parabolic")
     with pytest.raises(ValueError, match="d = "):
         wavediffraction(0.5)
+
+
+@pytest.mark.parametrize("period", [1.5, 2.778])
+def test_consistency_with_thesis_section_8_1_4_1_fifty_fifty_reflection(period):
+    # §8.1.4.1: "... the complex amplitudes are equal for this symmetric case to return a
+    # fifty-fifty wave coefficient distribution" (eqs 8.11-8.12).
+    r = wavediffraction(period, **PARAMETER_FILE)
+    r_norm = abs(r.R) / (abs(r.R) + abs(r.T))
+    assert r_norm == pytest.approx(0.5, abs=1e-12)
+
+
+def test_short_wave_variant_uses_listing_c00_and_differs_from_svd():
+    # Fig. V.9: one-mode amplitudes with C00 = |alpha_0 - gamma|/gamma (Q8), rank 1.
+    sw = wavediffraction(2.0, **PARAMETER_FILE, options=ThesisOptions(short_wave=True))
+    full = wavediffraction(2.0, **PARAMETER_FILE)
+    assert sw.rank == 1
+    assert np.isfinite(sw.response_mid)
+    assert abs(sw.response_mid - full.response_mid) > 1e-3 * abs(full.response_mid)
