@@ -51,3 +51,23 @@ def test_hydro_bad_input_is_one_line_error_exit_2(argv, field, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and field in err[0]
+
+
+def test_hydro_lengths_option_writes_fig_9_19_table(tmp_path, capsys):
+    argv = ["hydro", "--periods", "2", "--n-modes", "20", "--lengths", "3", "4", "--json",
+            "--out", str(tmp_path)]
+    assert main(argv) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["length_table"]["length"] == [3.0, 4.0]
+    assert (tmp_path / "hydro_strip_lengths.png").exists()
+    assert (tmp_path / "hydro_strip_lengths.csv").read_text().startswith("length,m_f_heave")
+
+
+@pytest.mark.slow
+def test_hydro_thesis_method_reports_intersection_period(capsys):
+    argv = ["hydro", "--method", "thesis", "--depth", "1.6", "--periods", "2.778", "--json"]
+    assert main(argv) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["natural_frequency"]["heave"]["period_s"] == pytest.approx(2.778, abs=5e-4)
+    assert data["c_d_heave"][0] / 1e6 == pytest.approx(66.84, abs=5e-3)   # thesis §9.2.1
+    assert data["energy_residual"] == [None]

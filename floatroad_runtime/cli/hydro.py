@@ -36,6 +36,9 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--density", type=float, default=102.5, help="pontoon density rho_0 [kg/m^3]")
     p.add_argument("--periods", type=float, nargs="+", default=None,
                    help="periods T_p [s] (default 1.0 to 8.0 in 0.25 s steps)")
+    p.add_argument("--lengths", type=float, nargs="+", default=None,
+                   help="also tabulate the strip set vs pontoon length [m] at the natural "
+                        "frequencies (thesis Fig. 9.19)")
     p.add_argument("--n-modes", type=int, default=80, help="N_m (default 80)")
     p.add_argument("--json", action="store_true", help="print the results as JSON on stdout")
     p.add_argument("--out", type=Path, default=None,
@@ -57,6 +60,8 @@ def _validate(args) -> None:
         raise InputError("--depth", args.depth, "deeper than the draft rho_0 h / rho")
     if args.periods is not None and any(not (np.isfinite(t) and t > 0) for t in args.periods):
         raise InputError("--periods", args.periods, "positive periods in seconds")
+    if args.lengths is not None and any(not (np.isfinite(v) and v > 0) for v in args.lengths):
+        raise InputError("--lengths", args.lengths, "positive lengths in metres")
     if args.n_modes < 5:
         raise InputError("--n-modes", args.n_modes, "an integer >= 5")
 
@@ -101,6 +106,12 @@ def run(args) -> int:
               "units": {"m_f": "kg/m^2", "c_d_heave": "Ns/m/m", "c_d_pitch": "Nms/rad/m",
                         "k_d": "N/m/m", "period_s": "s"}}
     result.update(table)
+    lengths = None
+    if args.lengths:
+        from floatroad_runtime.hydro.tables import length_table
+
+        lengths = length_table(np.array(args.lengths), pontoon, n_modes=args.n_modes)
+        result["length_table"] = lengths
     result = _jsonable(result)
     finite = [abs(v) for v in result["energy_residual"] if v is not None]
     max_res = max(finite) if finite else None
@@ -116,6 +127,15 @@ def run(args) -> int:
         from floatroad_runtime.hydro.plots import plot_tables
 
         plot_tables(table, args.method, args.out)
+        if lengths is not None:
+            from floatroad_runtime.hydro.plots import plot_lengths
+            from floatroad_runtime.hydro.sets import TABLE_KEYS
+
+            plot_lengths(lengths, args.out)
+            keys = ("length",) + TABLE_KEYS
+            rows = [",".join(keys)] + [",".join(f"{lengths[k][i]:.8g}" for k in keys)
+                                       for i in range(len(lengths["length"]))]
+            _write_atomic(args.out / "hydro_strip_lengths.csv", "\n".join(rows) + "\n")
         logger.info("wrote %s", args.out)
     if args.json:
         print(json.dumps(result, indent=1))
@@ -135,6 +155,15 @@ def run(args) -> int:
     print("convergence |w(L/2)| [m] vs N_m = " + ", ".join(map(str, conv["n_modes"])))
     for T, vals in conv["w_mid_abs_m"].items():
         print(f"  T_p={T:>4} s: " + ", ".join(f"{v:.6g}" for v in vals))
+    if lengths is not None:
+        print("strip set vs length (natural frequencies):")
+        print("  L[m]  T_w[s]  m_f,w  c_d,w  T_th,c[s]  m_f,th,c  c_d,th,c  T_th,h[s]  m_f,th,h"
+              "  c_d,th,h")
+        for i, L in enumerate(lengths["length"]):
+            print(f"  {L:4.2f} " + " ".join(f"{lengths[k][i]:9.4g}" for k in (
+                "period_heave", "m_f_heave", "c_d_heave", "period_pitch_centre",
+                "m_f_pitch_centre", "c_d_pitch_centre", "period_pitch_hinge",
+                "m_f_pitch_hinge", "c_d_pitch_hinge")))
     print(f"energy balance residual max |P_rad/P_in - 1| = "
           f"{'n/a' if max_res is None else f'{max_res:.2e}'}")
     return 0

@@ -67,4 +67,54 @@ def plot_tables(table: dict, method: str, out_dir: Path) -> list[Path]:
     paths.append(Path(out_dir) / f"hydro_{method}_convergence.png")
     _save(fig, paths[1])
     plt.close(fig)
+
+    if "profiles" in table:                       # thesis Fig. 8.2 equivalent
+        prof = table["profiles"]
+        fig, ax = plt.subplots(len(prof), 1, figsize=(6, 3 * len(prof)), squeeze=False)
+        for a, (T_key, by_nm) in zip(ax[:, 0], prof.items(), strict=True):
+            for nm, d in by_nm.items():
+                a.semilogy(d["x_over_L"], d["w_abs_m"], label=f"N_m = {nm}")
+            a.set_title(f"T_p = {T_key} s", fontsize=9)
+            a.set_ylabel("|w(x)| [m]")
+            a.grid(True, alpha=0.3)
+            a.legend(fontsize=8)
+        ax[-1, 0].set_xlabel("x / L0 (listing samples, quirk Q4)")
+        fig.tight_layout()
+        paths.append(Path(out_dir) / f"hydro_{method}_profiles.png")
+        _save(fig, paths[-1])
+        plt.close(fig)
     return paths
+
+
+def plot_lengths(table: dict, out_dir: Path) -> Path:
+    """Coefficients at the natural frequency vs pontoon length (thesis Fig. 9.19 equivalent)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    L = np.asarray(table["length"])
+    fig, ax = plt.subplots(3, 1, figsize=(7, 9), sharex=True)
+    for key, lab in (("period_heave", "heave"), ("period_pitch_centre", "pitch, intermediate"),
+                     ("period_pitch_hinge", "pitch, closing (hinge)")):
+        ax[0].plot(L, table[key], "o-", label=lab)
+    ax[0].set_ylabel("natural period [s]")
+    for key, lab in (("m_f_heave", "m_f,w"), ("m_f_pitch_centre", "m_f,theta intermediate"),
+                     ("m_f_pitch_hinge", "m_f,theta closing")):
+        ax[1].plot(L, table[key], "o-", label=lab)
+    ax[1].set_ylabel("m_f [kg/m^2]")
+    for key, lab in (("c_d_heave", "c_d,w [Ns/m/m]"),
+                     ("c_d_pitch_centre", "c_d,theta intermediate [Nms/rad/m]"),
+                     ("c_d_pitch_hinge", "c_d,theta closing [Nms/rad/m]")):
+        ax[2].semilogy(L, table[key], "o-", label=lab)
+    ax[2].set_ylabel("c_d")
+    ax[2].set_xlabel("pontoon length L [m]")
+    for a in ax:
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8)
+    fig.suptitle("set strip: coefficients at each pontoon's natural frequency")
+    fig.tight_layout()
+    path = Path(out_dir) / "hydro_strip_lengths.png"
+    _save(fig, path)
+    plt.close(fig)
+    return path

@@ -154,12 +154,31 @@ def thesis_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
                       ("pitch_centre", "trapezoidal")):
         T = thesis_intersection(p, load, n_modes)
         out["natural_frequency"][fam] = {"period_s": T}
-    conv = {}
+    conv: dict[str, list] = {}
+    profiles: dict[str, dict] = {}
     for T in CONVERGENCE_PERIODS:
-        conv[str(T)] = [abs(_thesis_point(T, p, "uniform", nm).response_mid)
-                        for nm in CONVERGENCE_MODES]
+        conv[str(T)] = []
+        profiles[str(T)] = {}
+        for nm in CONVERGENCE_MODES:
+            r = _thesis_point(T, p, "uniform", nm)
+            conv[str(T)].append(abs(r.response_mid))
+            if nm in (20, 50, 80):       # Fig. 8.2: w(x) on the listing's samples inside [0, L]
+                x_rel = r.x * r.char_length / p.length
+                keep = x_rel <= 1.0
+                profiles[str(T)][str(nm)] = {"x_over_L": x_rel[keep].tolist(),
+                                             "w_abs_m": np.abs(r.response[keep]).tolist()}
     out["convergence"] = {"n_modes": list(CONVERGENCE_MODES), "w_mid_abs_m": conv}
+    out["profiles"] = profiles
     return out
+
+
+def length_table(lengths: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
+    """Natural-frequency coefficients vs pontoon length (``strip`` set; thesis Fig. 9.19)."""
+    from floatroad_runtime.hydro.sets import strip_table
+
+    t = strip_table(lengths, p.width, p.height, p.density, p.depth, p.water_density, p.g,
+                    n_modes=n_modes)
+    return {k: np.asarray(v) for k, v in t.items()}
 
 
 #: Method name -> table builder ``(periods, Pontoon, n_modes) -> dict``.
