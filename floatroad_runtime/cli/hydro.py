@@ -90,7 +90,7 @@ def _write_atomic(path: Path, text: str) -> None:
 
 
 COLUMNS = ("period_s", "m_f_heave", "c_d_heave", "m_f_pitch", "c_d_pitch", "m_f_pitch_centre",
-           "c_d_pitch_centre", "k_d_heave", "w_mid_abs", "energy_residual")
+           "c_d_pitch_centre", "k_d_heave", "k_d_pitch", "w_mid_abs", "energy_residual")
 
 
 def run(args) -> int:
@@ -144,7 +144,7 @@ def run(args) -> int:
     print(f"{'T_p[s]':>7} {'m_f,w':>9} {'c_d,w':>11} {'m_f,th':>9} {'c_d,th':>11} "
           f"{'m_f,th,i':>9} {'c_d,th,i':>11} {'|w(L/2)|':>10}")
     for i, T in enumerate(periods):
-        vals = [result[c][i] for c in COLUMNS[1:8] if c != "k_d_heave"]
+        vals = [result[c][i] for c in COLUMNS[1:7]]
         vals.append(result["w_mid_abs"][i])
         print(f"{T:7.3f} " + " ".join("      nan" if v is None else f"{v:9.4g}" for v in vals))
     print("natural frequency:")

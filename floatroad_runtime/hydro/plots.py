@@ -39,9 +39,12 @@ def plot_tables(table: dict, method: str, out_dir: Path) -> list[Path]:
     ax[1].plot(T, table["c_d_pitch_centre"], "^-", label="c_d,theta intermediate")
     ax[1].set_ylabel("c_d")
     ax[1].set_yscale("symlog", linthresh=1e3)
-    ax[2].plot(T, table["k_d_heave"], "o-", label="Re Kappa (eq 8.5) [N/m/m]")
+    ax[2].plot(T, table["k_d_heave"], "o-", label="heave Re Kappa (eq 8.5) [N/m/m]")
+    ax[2].plot(T, table["k_d_pitch"], "s-", label="closing pitch Re Kappa (eq 8.21) [Nm/rad/m]")
     if "k_d_static" in table:
         ax[2].axhline(table["k_d_static"], color="k", lw=0.8, label="rho g B (eq 9.3)")
+        ax[2].axhline(table["k_d_pitch_static"], color="k", ls="--", lw=0.8,
+                      label="rho g B L^2/3")
     ax[2].set_ylabel("k_d")
     ax[2].set_yscale("symlog", linthresh=1e4)
     ax[2].set_xlabel("period T_p [s]")

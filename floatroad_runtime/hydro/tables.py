@@ -4,7 +4,8 @@
 method (for instance ``bem``) is one entry. Every table holds the arrays ``period_s, m_f_heave,
 c_d_heave, m_f_pitch, c_d_pitch`` (pitch = closing pontoon about its hinge, the thesis' "closed
 body"), ``m_f_pitch_centre, c_d_pitch_centre`` (intermediate pontoon), ``k_d_heave``
-(``Re Kappa``, eq 8.5), plus ``natural_frequency``, ``convergence`` and ``energy_residual``.
+(``Re Kappa``, eq 8.5), ``k_d_pitch`` (``Re Kappa`` of eq 8.21 for the closing pontoon under
+the triangular load), plus ``natural_frequency``, ``convergence`` and ``energy_residual``.
 """
 
 from __future__ import annotations
@@ -49,7 +50,9 @@ def strip_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
     mass = p.density * p.height * p.length
     cols: dict[str, list] = {k: [] for k in (
         "m_f_heave", "c_d_heave", "m_f_pitch", "c_d_pitch", "m_f_pitch_centre",
-        "c_d_pitch_centre", "k_d_heave", "w_mid_abs", "energy_residual")}
+        "c_d_pitch_centre", "k_d_heave", "k_d_pitch", "w_mid_abs", "energy_residual")}
+    L, h = p.length, p.height
+    inertia_hinge = p.density * h * L * (4 * L**2 + h**2) / 12
     for T in periods:
         om = 2 * np.pi / T
         sol = solve_strip(om, p.length, s, p.depth, n_modes, p.water_density, p.g)
@@ -58,15 +61,25 @@ def strip_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
         kappa = p.width * p.q0 / w                                       # eq 8.5, rigid strip
         p_in = 0.5 * np.real(p.q0 * p.length * np.conj(1j * om * w))    # load power [W/m]
         p_rad = sol.radiated_power_heave * abs(om * w) ** 2
+        # triangular load q0 x/L about the hinge: moment M0 = q0 L^2/3 (eq 8.21), rigid rotation
+        m0 = p.q0 * L**2 / 3
+        a = 0.5 * L
+        added = sol.a55 + a**2 * sol.a33
+        z_rot = (p.water_density * p.g * L**3 / 3 - om**2 * (inertia_hinge + added)
+                 + 1j * om * (sol.b55 + a**2 * sol.b33))
+        theta = m0 / z_rot
+        kappa_rot = p.width * m0 / (theta * L)
         for k, v in (("m_f_heave", c.m_f_heave), ("c_d_heave", c.c_d_heave),
                      ("m_f_pitch", c.m_f_pitch_hinge), ("c_d_pitch", c.c_d_pitch_hinge),
                      ("m_f_pitch_centre", c.m_f_pitch_centre),
                      ("c_d_pitch_centre", c.c_d_pitch_centre), ("k_d_heave", kappa.real),
+                     ("k_d_pitch", kappa_rot.real),
                      ("w_mid_abs", abs(w)), ("energy_residual", p_rad / p_in - 1)):
             cols[k].append(float(v))
     out = {k: np.array(v) for k, v in cols.items()}
     out["period_s"] = np.asarray(periods, dtype=float)
     out["k_d_static"] = p.water_density * p.g * p.width
+    out["k_d_pitch_static"] = p.water_density * p.g * p.width * p.length**2 / 3
     args = (p.length, p.width, p.height, p.density, p.depth, p.water_density, p.g, n_modes)
     out["natural_frequency"] = {}
     for fam in FAMILIES:
@@ -126,7 +139,7 @@ def thesis_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
     """
     cols: dict[str, list] = {k: [] for k in (
         "m_f_heave", "c_d_heave", "m_f_pitch", "c_d_pitch", "m_f_pitch_centre",
-        "c_d_pitch_centre", "k_d_heave", "w_mid_abs", "energy_residual")}
+        "c_d_pitch_centre", "k_d_heave", "k_d_pitch", "w_mid_abs", "energy_residual")}
     L, h, rho0h = p.length, p.height, p.density * p.height
     for T in periods:
         om = 2 * np.pi / T
@@ -134,13 +147,14 @@ def thesis_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
             u = _thesis_point(T, p, "uniform", n_modes)
             tri = _thesis_point(T, p, "triangular", n_modes)
             trap = _thesis_point(T, p, "trapezoidal", n_modes)
-            row = (u.m_f_eq86, u.c_d, tri.c_d, trap.c_d, u.k_d, abs(u.response_mid))
+            row = (u.m_f_eq86, u.c_d, tri.c_d, trap.c_d, u.k_d, abs(u.response_mid), tri.k_d)
         except ValueError as exc:          # d >= 1: the port has no real K2 root
             logger.warning("thesis method at T=%.3f s: %s", T, exc)
-            row = (np.nan,) * 6
+            row = (np.nan,) * 7
         rg = p.water_density * p.g
         vals = {"m_f_heave": row[0], "c_d_heave": row[1], "c_d_pitch": row[2],
                 "c_d_pitch_centre": row[3], "k_d_heave": row[4], "w_mid_abs": row[5],
+                "k_d_pitch": row[6],
                 "m_f_pitch": 4 * rg * L**2 / (om**2 * (4 * L**2 + h**2)) - rho0h,
                 "m_f_pitch_centre": rg * L**2 / (om**2 * (L**2 + h**2)) - rho0h,
                 "energy_residual": np.nan}
@@ -149,6 +163,7 @@ def thesis_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
     out = {k: np.array(v) for k, v in cols.items()}
     out["period_s"] = np.asarray(periods, dtype=float)
     out["k_d_static"] = p.water_density * p.g * p.width
+    out["k_d_pitch_static"] = p.water_density * p.g * p.width * p.length**2 / 3
     out["natural_frequency"] = {}
     for fam, load in (("heave", "uniform"), ("pitch_hinge", "triangular"),
                       ("pitch_centre", "trapezoidal")):
