@@ -67,7 +67,7 @@ def test_agrees_with_independent_finite_element_solution(period, depth):
 @pytest.mark.parametrize("depth", DEPTHS)
 def test_damping_is_nonnegative_from_half_to_eight_rad_per_s(depth):
     omegas = np.linspace(0.5, 8.0, 31)
-    t = coefficient_table(omegas, L0, 5.4, 1.6, 102.5, depth, n_modes=40)
+    t = coefficient_table(omegas, L0, 5.4, 1.6, 102.5, depth)
     for key in ("c_d_heave", "c_d_pitch_centre", "c_d_pitch_hinge"):
         assert np.all(t[key] >= 0), key
     for key in ("m_f_heave", "m_f_pitch_centre", "m_f_pitch_hinge"):
