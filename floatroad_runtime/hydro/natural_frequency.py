@@ -56,17 +56,25 @@ class NaturalFrequency:
     coefficients: PontoonCoefficients
 
 
-def _family(c: PontoonCoefficients, family: str, L: float, h: float, rho0: float, rho: float,
-            g: float) -> tuple[float, float, float, float]:
-    """(k, m, a, b) per metre width for one family."""
+def _stiffness_mass(family: str, L: float, h: float, rho0: float, rho: float,
+                    g: float) -> tuple[float, float]:
+    """Hydrostatic stiffness k and body mass/inertia m per metre width (module table)."""
+    if family == "heave":
+        return rho * g * L, rho0 * h * L
+    if family == "pitch_centre":
+        return rho * g * L**3 / 12, rho0 * h * L * (L**2 + h**2) / 12
+    return rho * g * L**3 / 3, rho0 * h * L * (4 * L**2 + h**2) / 12
+
+
+def _added(c: PontoonCoefficients, family: str, L: float) -> tuple[float, float]:
+    """Added mass/inertia a and damping b per metre width for one family."""
     sol = c.solution
     if family == "heave":
-        return rho * g * L, rho0 * h * L, sol.a33, sol.b33
+        return sol.a33, sol.b33
     if family == "pitch_centre":
-        return rho * g * L**3 / 12, rho0 * h * L * (L**2 + h**2) / 12, sol.a55, sol.b55
+        return sol.a55, sol.b55
     a = 0.5 * L
-    return (rho * g * L**3 / 3, rho0 * h * L * (4 * L**2 + h**2) / 12,
-            sol.a55 + a**2 * sol.a33, sol.b55 + a**2 * sol.b33)
+    return sol.a55 + a**2 * sol.a33, sol.b55 + a**2 * sol.b33
 
 
 def natural_frequency(family: str, length: float, width: float, height: float, density: float,
@@ -81,15 +89,13 @@ def natural_frequency(family: str, length: float, width: float, height: float, d
         return pontoon_coefficients(w, length, width, height, density, depth, water_density, g,
                                     n_modes)
 
-    def f(w: float) -> float:
-        k, m, a, _ = _family(coeffs(w), family, length, height, density, water_density, g)
-        return w**2 * (m + a) / k - 1.0
+    k, m = _stiffness_mass(family, length, height, density, water_density, g)
 
-    k, m, _, _ = _family(coeffs(1.0), family, length, height, density, water_density, g)
+    def f(w: float) -> float:
+        return w**2 * (m + _added(coeffs(w), family, length)[0]) / k - 1.0
 
     def step(w: float) -> float:
-        _, _, a, _ = _family(coeffs(w), family, length, height, density, water_density, g)
-        return float(np.sqrt(k / (m + a))) - w
+        return float(np.sqrt(k / (m + _added(coeffs(w), family, length)[0]))) - w
 
     # Fixed point accelerated by the secant method; plain fixed-point steps as safeguard.
     x0 = float(np.sqrt(k / m))          # no added mass: upper estimate
@@ -108,7 +114,7 @@ def natural_frequency(family: str, length: float, width: float, height: float, d
         x1 = brentq(f, *bracket, xtol=xtol)
     w0 = x1
     c = coeffs(w0)
-    k, m, a, b = _family(c, family, length, height, density, water_density, g)
+    a, b = _added(c, family, length)
     m_f, c_d = {"heave": (c.m_f_heave, c.c_d_heave),
                 "pitch_centre": (c.m_f_pitch_centre, c.c_d_pitch_centre),
                 "pitch_hinge": (c.m_f_pitch_hinge, c.c_d_pitch_hinge)}[family]

@@ -178,9 +178,11 @@ def wavediffraction(period: float, depth: float = 1.6, length: float = 3.5, widt
                         water_density, opt.g)
 
 
-def _outputs(load, period, x, alpha, kp_a, kp_g, kp_0, k1_a, k1_gd, k2_ad, th, xi, eta, L,
-             gamma, omega, d, l_char, rank, s_all, width, length, q0, water_density,
-             g) -> ThesisResult:
+def _outputs(load: str, period: float, x: np.ndarray, alpha: np.ndarray, kp_a: np.ndarray,
+             kp_g: complex, kp_0: float, k1_a: np.ndarray, k1_gd: float, k2_ad: np.ndarray,
+             th: np.ndarray, xi: np.ndarray, eta: np.ndarray, L: float, gamma: float,
+             omega: float, d: float, l_char: float, rank: int, s_all: np.ndarray, width: float,
+             length: float, q0: float, water_density: float, g: float) -> ThesisResult:
     """Deflection/rotation, Kappa, k_d, c_d, m_f, R and T as in App. V.4 (overflow of the Q4
     samples beyond x = L is part of the listing's behaviour and only affects ``*_listing``)."""
     coef = alpha**2 * kp_a / k2_ad                   # psi_0_jj prefactor
