@@ -64,6 +64,18 @@ def test_agrees_with_independent_finite_element_solution(period, depth):
     assert abs(Zs / Zf - 1) < 0.02                     # midpoint deflection q0 L / Z
 
 
+@pytest.mark.parametrize("period", [1.5, 3.0])
+def test_hinge_pitch_transfer_agrees_with_fem_rotation_about_the_hinge(period):
+    # radiation.py moves pitch to the hinge by a55 + a^2 a33 (no heave-pitch coupling for a
+    # symmetric strip); the FEM rotates about x = -L/2 directly.
+    omega = 2 * np.pi / period
+    s = solve_strip(omega, L0, DRAFT, 1.1, 80)
+    f = solve_fem(omega, L0, DRAFT, 1.1, h_fine=0.01, pivot_x=-L0 / 2)
+    a = L0 / 2
+    assert f.a55 == pytest.approx(s.a55 + a**2 * s.a33, rel=0.02)
+    assert f.b55 == pytest.approx(s.b55 + a**2 * s.b33, rel=0.02)
+
+
 @pytest.mark.parametrize("depth", DEPTHS)
 def test_damping_is_nonnegative_from_half_to_eight_rad_per_s(depth):
     omegas = np.linspace(0.5, 8.0, 31)

@@ -57,8 +57,12 @@ def _graded(x0: float, x1: float, h_fine: float, h_coarse: float, fine_at: str,
 
 def solve_fem(omega: float, length: float, draft: float, depth: float, h_fine: float = 0.01,
               h_coarse: float = 0.08, water_density: float = 1000.0, g: float = 9.81,
-              pivot_height: float = 0.0) -> FemSolution:
-    """Heave and pitch radiation coefficients by P1 finite elements (see module docstring)."""
+              pivot_height: float = 0.0, pivot_x: float = 0.0) -> FemSolution:
+    """Heave and pitch radiation coefficients by P1 finite elements (see module docstring).
+
+    Pitch is about ``(pivot_x, pivot_height)`` (centre of the strip at x = 0); ``pivot_x = -L/2``
+    gives rotation about the hinge end of a closing pontoon.
+    """
     rho, H, s, a = water_density, depth, draft, 0.5 * length
     K = omega**2 / g
     k0 = wavenumber(omega, H, g)
@@ -123,7 +127,7 @@ def solve_fem(omega: float, length: float, draft: float, depth: float, h_fine: f
 
     def normals(xq: np.ndarray, yq: np.ndarray, kind: str) -> tuple[np.ndarray, np.ndarray]:
         if kind == "bottom":
-            return -np.ones_like(xq), -xq
+            return -np.ones_like(xq), -(xq - pivot_x)
         if kind == "right":
             return np.zeros_like(xq), -(yq - pivot_height)
         return np.zeros_like(xq), yq - pivot_height
