@@ -52,11 +52,11 @@ class HydroCoefficients:
                      "buoyancy"):
             arr = np.asarray(getattr(self, name), dtype=float)
             if arr.ndim != 1:
-                raise ValueError(f"hydro.{name} must be one value per pontoon, got shape {arr.shape}")
+                raise ValueError(f"hydro.{name}: one value per pontoon, got shape {arr.shape}")
             if n is None:
                 n = arr.size
             elif arr.size != n:
-                raise ValueError(f"hydro.{name} has {arr.size} entries, expected {n} (one per pontoon)")
+                raise ValueError(f"hydro.{name}: {arr.size} entries, expected {n}")
             object.__setattr__(self, name, arr)
 
     @property

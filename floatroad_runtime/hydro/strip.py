@@ -134,13 +134,18 @@ def solve_strip(omega: float, length: float, draft: float, depth: float, n_modes
     lam1 = np.where(lam == 0, 1.0, lam)
 
     def solve(P: np.ndarray, Rp: np.ndarray, D: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        M = np.zeros((2 * n + 2, 2 * n + 2), dtype=complex)
-        M[: n + 1, : n + 1] = I_nm.T                      # continuity, projected on cos(lam_m u)
-        M[: n + 1, n + 1:] = -np.diag(eps * h1)
-        M[n + 1:, : n + 1] = -np.diag(kap)                # x-velocity, projected on Z_n
-        M[n + 1:, n + 1:] = -I_nm * D[None, :]
-        sol = np.linalg.solve(M, np.concatenate((P, Rp)))
-        return sol[: n + 1], sol[n + 1:]
+        """Matching system, with the interior amplitudes eliminated.
+
+        Continuity projected on ``cos(lam_m u)``:  ``I^T A - diag(eps h1) C = P``;
+        x-velocity projected on ``Z_n``:           ``-diag(kap) A - (I D) C = Rp``.
+        The first block is diagonal in C, so ``C = (I^T A - P)/(eps h1)`` and A solves an
+        (N_m+1)-square system (einsum keeps the small products off multi-threaded BLAS).
+        """
+        G = I_nm * (D / (eps * h1))[None, :]
+        S = -np.diag(kap) - np.einsum("nm,km->nk", G, I_nm)
+        A = np.linalg.solve(S, Rp - np.einsum("nm,m->n", G, P))
+        C = (np.einsum("nm,n->m", I_nm, A) - P) / (eps * h1)
+        return A, C
 
     # Heave, unit upward velocity: phi_p = ((y+H)^2 - x^2)/(2 h1).
     P3 = (J2 - a**2 * h1 * (lam == 0)) / (2 * h1)
@@ -153,11 +158,12 @@ def solve_strip(omega: float, length: float, draft: float, depth: float, n_modes
 
     # Pitch, unit counter-clockwise rate about (0, pivot): phi_p = x((y+H)^2 - x^2/3)/(2 h1).
     P5 = a * (J2 - a**2 / 3 * h1 * (lam == 0)) / (2 * h1)
-    Q2 = Z_g @ (wu * ug**2)
+    Q2 = np.einsum("nq,q->n", Z_g, wu * ug**2)
     R5 = (Q2 - a**2 * I_nm[:, 0]) / (2 * h1)
     y_r = pivot_height
     if s > 0:
-        R5 = R5 + Z_s @ (ws * (-(us - H - y_r)))             # side wall: V.n = -(y - y_r)
+        # side wall: V.n = -(y - y_r)
+        R5 = R5 + np.einsum("nq,q->n", Z_s, ws * (-(us - H - y_r)))
     coth = 1 / np.tanh(np.where(lam == 0, 1.0, lam) * a)
     D5 = np.where(lam == 0, 1 / a, lam * coth)
     A5, C5 = solve(P5, R5, D5)
@@ -165,7 +171,7 @@ def solve_strip(omega: float, length: float, draft: float, depth: float, n_modes
         (C5 * sign * (a * coth / lam1 - 1 / lam1**2))[1:])
     f55 = -2 * bottom5
     if s > 0:
-        f55 = f55 - 2 * np.sum(ws * (us - H - y_r) * (A5 @ Z_s))
+        f55 = f55 - 2 * np.sum(ws * (us - H - y_r) * np.einsum("n,nq->q", A5, Z_s))
 
     sol = StripSolution(
         omega=float(omega), k0=float(k0),

@@ -108,11 +108,11 @@ def thesis_intersection(p: Pontoon, load: str = "uniform", n_modes: int = 80,
 
     Static stiffness: ``rho g B`` (heave, eq 9.3), ``rho g B L^2/3`` (triangular load, closing
     pontoon), ``rho g B L^2/12`` (trapezoidal). Returns the first crossing found by scanning
-    ``scan`` (default 1.5-4 s) and refining with Brent's method, or ``None``.
+    ``scan`` (default 1.5-4 s in 0.125 s steps) and refining with Brent's method, or ``None``.
     """
     k_static = p.water_density * p.g * p.width * {
         "uniform": 1.0, "triangular": p.length**2 / 3, "trapezoidal": p.length**2 / 12}[load]
-    grid = np.linspace(1.5, 4.0, 51) if scan is None else scan
+    grid = np.linspace(1.5, 4.0, 21) if scan is None else scan
 
     def f(T: float) -> float:
         return _thesis_point(T, p, load, n_modes).k_d - k_static

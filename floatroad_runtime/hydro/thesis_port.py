@@ -149,8 +149,7 @@ def wavediffraction(period: float, depth: float = 1.6, length: float = 3.5, widt
     f1, f2 = _forcing(load, alpha, L, kp_0)
 
     ident = np.ones((nm + 1, nm + 1)) if opt.ones_matrix else np.eye(nm + 1)
-    A = ident - C @ C
-    s_all = np.linalg.svd(A, compute_uv=False)
+    A = ident - np.einsum("jk,km->jm", C, C)      # C^2 (einsum: no threaded BLAS for 81x81)
     if opt.short_wave:
         # Fig. V.9: one-mode amplitudes with C00 = |alpha_0 - gamma|/gamma (Q8).
         c00 = abs(a_zero - gamma) / gamma
@@ -158,18 +157,25 @@ def wavediffraction(period: float, depth: float = 1.6, length: float = 3.5, widt
         eta = cj0 * ((f1[0] + c00 * f2[0]) / (1 - c00**2)) + f2
         xi = cj0 * ((c00 * f1[0] + f2[0]) / (1 - c00**2)) + f1
         rank = 1
+        s_all = np.linalg.svd(A, compute_uv=False)
     else:
         U, s, Vh = np.linalg.svd(A)
+        s_all = s
         rank = int(np.sum(s > opt.svd_tol))
         sinv = np.zeros_like(s)
         sinv[:rank] = 1 / s[:rank]
-        pinv = (Vh.conj().T * sinv) @ U.conj().T   # V'\(Sinv*(U\b)) = V Sinv U^H b
+        def pinv(b: np.ndarray) -> np.ndarray:  # V'\(Sinv*(U\b)) = V Sinv U^H b
+            return np.einsum("kj,k->j", Vh.conj(), sinv * np.einsum("jk,j->k", U.conj(), b))
+
+        def cdot(v: np.ndarray) -> np.ndarray:
+            return np.einsum("jm,m->j", C, v)
+
         if load == "uniform":
-            xi = pinv @ (C @ f1 + f2)
+            xi = pinv(cdot(f1) + f2)
             eta = xi
         else:
-            xi = pinv @ (f1 + C @ f2)
-            eta = f2 + C @ xi
+            xi = pinv(f1 + cdot(f2))
+            eta = f2 + cdot(xi)
 
     x = np.linspace(0.0, length / L, nm + 1)        # Q4: x_end = L0/L = l
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
