@@ -73,15 +73,20 @@ def plot_tables(table: dict, method: str, out_dir: Path) -> list[Path]:
 
     if "profiles" in table:                       # thesis Fig. 8.2 equivalent
         prof = table["profiles"]
-        fig, ax = plt.subplots(len(prof), 1, figsize=(6, 3 * len(prof)), squeeze=False)
-        for a, (T_key, by_nm) in zip(ax[:, 0], prof.items(), strict=True):
+        fig, ax = plt.subplots(len(prof), 2, figsize=(10, 3 * len(prof)), squeeze=False)
+        for row, (T_key, by_nm) in zip(ax, prof.items(), strict=True):
             for nm, d in by_nm.items():
-                a.semilogy(d["x_over_L"], d["w_abs_m"], label=f"N_m = {nm}")
-            a.set_title(f"T_p = {T_key} s", fontsize=9)
-            a.set_ylabel("|w(x)| [m]")
-            a.grid(True, alpha=0.3)
-            a.legend(fontsize=8)
-        ax[-1, 0].set_xlabel("x / L0 (listing samples, quirk Q4)")
+                row[0].semilogy(d["x_over_L"], d["w_abs_m"], label=f"N_m = {nm}")
+                row[1].semilogy(d["x_over_L"], d["theta_abs_rad"], label=f"N_m = {nm}")
+            row[0].set_title(f"uniform load, T_p = {T_key} s", fontsize=9)
+            row[1].set_title(f"triangular load, T_p = {T_key} s", fontsize=9)
+            row[0].set_ylabel("|w(x)| [m]")
+            row[1].set_ylabel("|theta(x)| [rad]")
+            for a in row:
+                a.grid(True, alpha=0.3)
+                a.legend(fontsize=8)
+        for a in ax[-1]:
+            a.set_xlabel("x / L0 (listing samples, quirk Q4)")
         fig.tight_layout()
         paths.append(Path(out_dir) / f"hydro_{method}_profiles.png")
         _save(fig, paths[-1])

@@ -177,11 +177,14 @@ def thesis_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
         for nm in CONVERGENCE_MODES:
             r = _thesis_point(T, p, "uniform", nm)
             conv[str(T)].append(abs(r.response_mid))
-            if nm in (20, 50, 80):       # Fig. 8.2: w(x) on the listing's samples inside [0, L]
+            if nm in (20, 50, 80):       # Figs 8.2, 8.10: w(x), theta(x) on the listing's samples
                 x_rel = r.x * r.char_length / p.length
                 keep = x_rel <= 1.0
-                profiles[str(T)][str(nm)] = {"x_over_L": x_rel[keep].tolist(),
-                                             "w_abs_m": np.abs(r.response[keep]).tolist()}
+                tri = _thesis_point(T, p, "triangular", nm)
+                profiles[str(T)][str(nm)] = {
+                    "x_over_L": x_rel[keep].tolist(),
+                    "w_abs_m": np.abs(r.response[keep]).tolist(),
+                    "theta_abs_rad": np.abs(tri.response[keep]).tolist()}
     out["convergence"] = {"n_modes": list(CONVERGENCE_MODES), "w_mid_abs_m": conv}
     out["profiles"] = profiles
     return out

@@ -215,9 +215,15 @@ def _outputs(load: str, period: float, x: np.ndarray, alpha: np.ndarray, kp_a: n
         kappa = width * m0 / (mid * length)                             # eq 8.21 (text)
         kappa_listing = width * m0 / (np.mean(resp) * length)
     bracket = alpha**2 * np.exp(1j * alpha * L) * kp_a**2 * k1_a / (k2_ad * (alpha - gamma))
-    const = -1 / (gamma * kp_0)
-    R = np.sum(1j / (kp_g * k1_gd) * (bracket * xi + const))                       # Q7
-    T = np.sum(-1j * np.exp(-1j * gamma * L) / (kp_g * k1_gd) * (bracket * eta + const))
+    # constant terms: eqs 8.9-8.10 (uniform), 8.23-8.24 (triangular, trapezoidal); K+(0) = K-(0)
+    c_r, c_t = {
+        "uniform": (-1 / (gamma * kp_0), -1 / (gamma * kp_0)),
+        "triangular": (-1j / (gamma**2 * L * kp_0), 1j / (gamma**2 * L * kp_0)),
+        "trapezoidal": (1 / (2 * gamma * kp_0) - 1j / (gamma**2 * L * kp_0),
+                        1 / (2 * gamma * kp_0) + 1j / (gamma**2 * L * kp_0)),
+    }[load]
+    R = np.sum(1j / (kp_g * k1_gd) * (bracket * xi + c_r))                         # Q7
+    T = np.sum(-1j * np.exp(-1j * gamma * L) / (kp_g * k1_gd) * (bracket * eta + c_t))
     logger.debug("thesis port T=%.3f s: d=%.4f L=%.4f rank=%d", period, d, L, rank)
     return ThesisResult(
         load=load, period=period, x=x, response=resp, response_mean=complex(np.mean(resp)),
