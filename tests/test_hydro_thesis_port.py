@@ -108,3 +108,15 @@ def test_short_wave_variant_uses_listing_c00_and_differs_from_svd():
     assert sw.rank == 1
     assert np.isfinite(sw.response_mid)
     assert abs(sw.response_mid - full.response_mid) > 1e-3 * abs(full.response_mid)
+
+
+def test_consistency_with_thesis_section_9_2_1_equivalent_pitch_added_mass():
+    # §9.2.1: "For T_p = 2.018 s we obtain m_f,theta = 797.5 kg/m^2 for closed and 672.9 kg/m^2
+    # for intermediate positioned bodies" -- the buoyancy-model inversion
+    # omega^2 (rho_0 A + B m_f)(4L^2 + h^2)/12 = rho g B L^2/3 (and /12 with L^2 + h^2).
+    # Tolerance: the period is printed to 1 ms; dm_f/dT = 2 (m_f + rho_0 h)/T = 950 kg/m^2/s.
+    from floatroad_runtime.hydro.tables import buoyancy_model_added_mass
+
+    closing, intermediate = buoyancy_model_added_mass(2.018, Pontoon(depth=1.6))
+    assert closing == pytest.approx(797.5, abs=0.5)
+    assert intermediate == pytest.approx(672.9, abs=0.5)

@@ -129,6 +129,20 @@ def thesis_intersection(p: Pontoon, load: str = "uniform", n_modes: int = 80,
     return None
 
 
+def buoyancy_model_added_mass(period: float, p: Pontoon) -> tuple[float, float]:
+    """Thesis §9.2.1 "equivalent" pitch added mass from the buoyancy model at ``period``.
+
+    Inverts ``omega^2 (rho_0 A + B m_f)(4L^2 + h^2)/12 = rho g B L^2/3`` (closing pontoon, about
+    the hinge) and ``omega^2 (rho_0 A + B m_f)(L^2 + h^2)/12 = rho g B L^2/12`` (intermediate).
+    Returns ``(m_f_closing, m_f_intermediate)`` [kg/m^2].
+    """
+    om2 = (2 * np.pi / period) ** 2
+    L, h, rg = p.length, p.height, p.water_density * p.g
+    rho0h = p.density * h
+    return (4 * rg * L**2 / (om2 * (4 * L**2 + h**2)) - rho0h,
+            rg * L**2 / (om2 * (L**2 + h**2)) - rho0h)
+
+
 def thesis_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
     """Tables for ``method="thesis"`` (literal port, App. V.4; see :mod:`thesis_port`).
 
@@ -140,9 +154,7 @@ def thesis_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
     cols: dict[str, list] = {k: [] for k in (
         "m_f_heave", "c_d_heave", "m_f_pitch", "c_d_pitch", "m_f_pitch_centre",
         "c_d_pitch_centre", "k_d_heave", "k_d_pitch", "w_mid_abs", "energy_residual")}
-    L, h, rho0h = p.length, p.height, p.density * p.height
     for T in periods:
-        om = 2 * np.pi / T
         try:
             u = _thesis_point(T, p, "uniform", n_modes)
             tri = _thesis_point(T, p, "triangular", n_modes)
@@ -151,12 +163,11 @@ def thesis_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
         except ValueError as exc:          # d >= 1: the port has no real K2 root
             logger.warning("thesis method at T=%.3f s: %s", T, exc)
             row = (np.nan,) * 7
-        rg = p.water_density * p.g
         vals = {"m_f_heave": row[0], "c_d_heave": row[1], "c_d_pitch": row[2],
                 "c_d_pitch_centre": row[3], "k_d_heave": row[4], "w_mid_abs": row[5],
                 "k_d_pitch": row[6],
-                "m_f_pitch": 4 * rg * L**2 / (om**2 * (4 * L**2 + h**2)) - rho0h,
-                "m_f_pitch_centre": rg * L**2 / (om**2 * (L**2 + h**2)) - rho0h,
+                "m_f_pitch": buoyancy_model_added_mass(T, p)[0],
+                "m_f_pitch_centre": buoyancy_model_added_mass(T, p)[1],
                 "energy_residual": np.nan}
         for k, v in vals.items():
             cols[k].append(float(v))
