@@ -53,19 +53,22 @@ def imaginary_roots(c: float, depth: float, n_modes: int) -> np.ndarray:
 def evanescent_roots(wavenumber_deep: float, depth: float, n_modes: int) -> np.ndarray:
     """Real roots ``kappa_n`` of ``kappa tan(kappa H) = -K`` for ``K > 0``, n = 1..n_modes.
 
-    Root n lies in ``((n - 1/2) pi/H, n pi/H)``.
+    Root n lies in ``((n - 1/2) pi/H, n pi/H)``. With ``kappa H = n pi - t`` the relation becomes
+    ``(n pi - t) tan t = K H``, increasing in ``t`` on ``(0, pi/2)``; all roots are found at once
+    by vectorised bisection to machine precision.
     """
     if wavenumber_deep <= 0 or depth <= 0:
         raise ValueError(f"need K > 0 and depth > 0, got K={wavenumber_deep}, depth={depth}")
-    K = wavenumber_deep
-    out = np.empty(n_modes)
-    tiny = 1e-13
-    for n in range(1, n_modes + 1):
-        lo = (n - 0.5) * np.pi / depth * (1 + tiny)
-        hi = n * np.pi / depth * (1 - tiny)
-        out[n - 1] = brentq(lambda k: k * np.tan(k * depth) + K, lo, hi, xtol=1e-15,
-                            rtol=4 * np.finfo(float).eps)
-    return out
+    KH = wavenumber_deep * depth
+    npi = np.arange(1, n_modes + 1) * np.pi
+    lo = np.zeros(n_modes)
+    hi = np.full(n_modes, 0.5 * np.pi)
+    for _ in range(64):
+        mid = 0.5 * (lo + hi)
+        above = (npi - mid) * np.tan(mid) > KH
+        hi = np.where(above, mid, hi)
+        lo = np.where(above, lo, mid)
+    return (npi - 0.5 * (lo + hi)) / depth
 
 
 def wavenumber(omega: float, depth: float, g: float = 9.81) -> float:
