@@ -51,6 +51,17 @@ def test_long_period_limit_is_hydrostatic_deflection(depth):
 
 
 @pytest.mark.parametrize("depth", DEPTHS)
+def test_long_wave_heave_damping_matches_shallow_water_theory(depth):
+    # Long waves: the flux V L/2 leaves each edge as a wave of speed c = sqrt(g H), edge pressure
+    # rho c V (L/2)/H over the hull, so b33 -> rho L^2 sqrt(g/H) / 2 (error ~ T^-2).
+    b_ref = 1000 * L0**2 * np.sqrt(9.81 / depth) / 2
+    errors = [abs(solve_strip(2 * np.pi / T, L0, DRAFT, depth, 80).b33 / b_ref - 1)
+              for T in (20.0, 60.0)]
+    assert errors[1] < 1e-3
+    assert errors[1] < errors[0] / 5
+
+
+@pytest.mark.parametrize("depth", DEPTHS)
 @pytest.mark.parametrize("period", [1.5, 2.5, 4.0, 8.0])
 def test_agrees_with_independent_finite_element_solution(period, depth):
     omega = 2 * np.pi / period
