@@ -15,7 +15,7 @@ import sys
 from floatroad_runtime.errors import InputError
 
 #: Subcommand modules, in the order ``--help`` lists them.
-SUBCOMMANDS = ("run", "presets", "eig", "derive", "resonance", "fda")
+SUBCOMMANDS = ("run", "presets", "eig", "resonance", "fda", "hydro", "derive")
 
 
 def build_parser() -> argparse.ArgumentParser:

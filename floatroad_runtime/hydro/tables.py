@@ -1,0 +1,214 @@
+"""Period tables of m_f, c_d, k_d per method (thesis Figs 8.2-8.4, 8.10-8.12, 9.5-9.6 equivalents).
+
+``METHODS`` maps a method name to a function with the signature of :func:`strip_tables`; adding a
+method (for instance ``bem``) is one entry. Every table holds the arrays ``period_s, m_f_heave,
+c_d_heave, m_f_pitch, c_d_pitch`` (pitch = closing pontoon about its hinge, the thesis' "closed
+body"), ``m_f_pitch_centre, c_d_pitch_centre`` (intermediate pontoon), ``k_d_heave``
+(``Re Kappa``, eq 8.5), ``k_d_pitch`` (``Re Kappa`` of eq 8.21 for the closing pontoon under
+the triangular load), plus ``natural_frequency``, ``convergence`` and ``energy_residual``.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from floatroad_runtime.hydro.natural_frequency import FAMILIES, natural_frequency
+from floatroad_runtime.hydro.radiation import convert, draft_of
+from floatroad_runtime.hydro.strip import heave_response, solve_strip
+from floatroad_runtime.hydro.thesis_port import ThesisOptions, wavediffraction
+
+logger = logging.getLogger(__name__)
+
+#: Periods of the thesis' convergence study (§8.1, Fig. 8.2).
+CONVERGENCE_PERIODS = (1.5, 2.0, 4.0)
+#: N_m values of the convergence table.
+CONVERGENCE_MODES = (10, 20, 50, 80, 100)
+
+
+@dataclass(frozen=True)
+class Pontoon:
+    """Pontoon and water (defaults: thesis §8.1 and Fig. V.2; depth 1.1 m as in §8.1)."""
+
+    length: float = 3.5
+    width: float = 5.4
+    height: float = 1.6
+    density: float = 102.5
+    depth: float = 1.1
+    water_density: float = 1000.0
+    g: float = 9.81
+    q0: float = 1000.0
+
+
+def strip_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
+    """Tables for ``method="strip"`` (rigid strip, eigenfunction matching)."""
+    s = draft_of(p.height, p.density, p.water_density)
+    mass = p.density * p.height * p.length
+    cols: dict[str, list] = {k: [] for k in (
+        "m_f_heave", "c_d_heave", "m_f_pitch", "c_d_pitch", "m_f_pitch_centre",
+        "c_d_pitch_centre", "k_d_heave", "k_d_pitch", "w_mid_abs", "energy_residual")}
+    L, h = p.length, p.height
+    inertia_hinge = p.density * h * L * (4 * L**2 + h**2) / 12
+    for T in periods:
+        om = 2 * np.pi / T
+        sol = solve_strip(om, p.length, s, p.depth, n_modes, p.water_density, p.g)
+        c = convert(sol, p.width, p.height)
+        w = heave_response(sol, p.q0, mass, p.g)
+        kappa = p.width * p.q0 / w                                       # eq 8.5, rigid strip
+        p_in = 0.5 * np.real(p.q0 * p.length * np.conj(1j * om * w))    # load power [W/m]
+        p_rad = sol.radiated_power_heave * abs(om * w) ** 2
+        # triangular load q0 x/L about the hinge: moment M0 = q0 L^2/3 (eq 8.21), rigid rotation
+        m0 = p.q0 * L**2 / 3
+        a = 0.5 * L
+        added = sol.a55 + a**2 * sol.a33
+        z_rot = (p.water_density * p.g * L**3 / 3 - om**2 * (inertia_hinge + added)
+                 + 1j * om * (sol.b55 + a**2 * sol.b33))
+        theta = m0 / z_rot
+        kappa_rot = p.width * m0 / (theta * L)
+        for k, v in (("m_f_heave", c.m_f_heave), ("c_d_heave", c.c_d_heave),
+                     ("m_f_pitch", c.m_f_pitch_hinge), ("c_d_pitch", c.c_d_pitch_hinge),
+                     ("m_f_pitch_centre", c.m_f_pitch_centre),
+                     ("c_d_pitch_centre", c.c_d_pitch_centre), ("k_d_heave", kappa.real),
+                     ("k_d_pitch", kappa_rot.real),
+                     ("w_mid_abs", abs(w)), ("energy_residual", p_rad / p_in - 1)):
+            cols[k].append(float(v))
+    out = {k: np.array(v) for k, v in cols.items()}
+    out["period_s"] = np.asarray(periods, dtype=float)
+    out["k_d_static"] = p.water_density * p.g * p.width
+    out["k_d_pitch_static"] = p.water_density * p.g * p.width * p.length**2 / 3
+    args = (p.length, p.width, p.height, p.density, p.depth, p.water_density, p.g, n_modes)
+    out["natural_frequency"] = {}
+    for fam in FAMILIES:
+        r = natural_frequency(fam, *args)
+        out["natural_frequency"][fam] = {"period_s": r.period, "omega": r.omega, "m_f": r.m_f,
+                                         "c_d": r.c_d, "damping_ratio": r.damping_ratio}
+    conv = {}
+    for T in CONVERGENCE_PERIODS:
+        om = 2 * np.pi / T
+        conv[str(T)] = [abs(heave_response(
+            solve_strip(om, p.length, s, p.depth, nm, p.water_density, p.g), p.q0, mass, p.g))
+            for nm in CONVERGENCE_MODES]
+    out["convergence"] = {"n_modes": list(CONVERGENCE_MODES), "w_mid_abs_m": conv}
+    return out
+
+
+def _thesis_point(T: float, p: Pontoon, load: str, n_modes: int):
+    return wavediffraction(T, depth=p.depth, length=p.length, width=p.width, height=p.height,
+                           density=p.density, water_density=p.water_density, q0=p.q0, load=load,
+                           options=ThesisOptions(n_modes=n_modes, g=p.g))
+
+
+def thesis_intersection(p: Pontoon, load: str = "uniform", n_modes: int = 80,
+                        scan: np.ndarray | None = None) -> float | None:
+    """Thesis §9.2.1 "intersection": period where the port's k_d meets the static stiffness.
+
+    Static stiffness: ``rho g B`` (heave, eq 9.3), ``rho g B L^2/3`` (triangular load, closing
+    pontoon), ``rho g B L^2/12`` (trapezoidal). Returns the first crossing found by scanning
+    ``scan`` (default 1.5-4 s in 0.125 s steps) and refining with Brent's method, or ``None``.
+    """
+    k_static = p.water_density * p.g * p.width * {
+        "uniform": 1.0, "triangular": p.length**2 / 3, "trapezoidal": p.length**2 / 12}[load]
+    grid = np.linspace(1.5, 4.0, 21) if scan is None else scan
+
+    def f(T: float) -> float:
+        return _thesis_point(T, p, load, n_modes).k_d - k_static
+
+    vals = []
+    for T in grid:
+        try:
+            vals.append(f(T))
+        except ValueError:
+            vals.append(np.nan)
+    for i in range(len(grid) - 1):
+        if np.isfinite(vals[i]) and np.isfinite(vals[i + 1]) and vals[i] * vals[i + 1] < 0:
+            return float(brentq(f, grid[i], grid[i + 1], xtol=1e-8))
+    return None
+
+
+def buoyancy_model_added_mass(period: float, p: Pontoon) -> tuple[float, float]:
+    """Thesis §9.2.1 "equivalent" pitch added mass from the buoyancy model at ``period``.
+
+    Inverts ``omega^2 (rho_0 A + B m_f)(4L^2 + h^2)/12 = rho g B L^2/3`` (closing pontoon, about
+    the hinge) and ``omega^2 (rho_0 A + B m_f)(L^2 + h^2)/12 = rho g B L^2/12`` (intermediate).
+    Returns ``(m_f_closing, m_f_intermediate)`` [kg/m^2].
+    """
+    om2 = (2 * np.pi / period) ** 2
+    L, h, rg = p.length, p.height, p.water_density * p.g
+    rho0h = p.density * h
+    return (4 * rg * L**2 / (om2 * (4 * L**2 + h**2)) - rho0h,
+            rg * L**2 / (om2 * (L**2 + h**2)) - rho0h)
+
+
+def thesis_tables(periods: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
+    """Tables for ``method="thesis"`` (literal port, App. V.4; see :mod:`thesis_port`).
+
+    ``m_f_heave`` is eqs 8.6-8.7 in metres (= ``rho g/omega^2 - rho_0 h``, eq 9.4);
+    ``m_f_pitch`` is the thesis' buoyancy-model equivalent for the closing pontoon (§9.2.1),
+    ``4 rho g L^2/(omega^2 (4L^2 + h^2)) - rho_0 h``; ``m_f_pitch_centre`` the same for an
+    intermediate pontoon, ``rho g L^2/(omega^2 (L^2 + h^2)) - rho_0 h``.
+    """
+    cols: dict[str, list] = {k: [] for k in (
+        "m_f_heave", "c_d_heave", "m_f_pitch", "c_d_pitch", "m_f_pitch_centre",
+        "c_d_pitch_centre", "k_d_heave", "k_d_pitch", "w_mid_abs", "energy_residual")}
+    for T in periods:
+        try:
+            u = _thesis_point(T, p, "uniform", n_modes)
+            tri = _thesis_point(T, p, "triangular", n_modes)
+            trap = _thesis_point(T, p, "trapezoidal", n_modes)
+            row = (u.m_f_eq86, u.c_d, tri.c_d, trap.c_d, u.k_d, abs(u.response_mid), tri.k_d)
+        except ValueError as exc:          # d >= 1: the port has no real K2 root
+            logger.warning("thesis method at T=%.3f s: %s", T, exc)
+            row = (np.nan,) * 7
+        vals = {"m_f_heave": row[0], "c_d_heave": row[1], "c_d_pitch": row[2],
+                "c_d_pitch_centre": row[3], "k_d_heave": row[4], "w_mid_abs": row[5],
+                "k_d_pitch": row[6],
+                "m_f_pitch": buoyancy_model_added_mass(T, p)[0],
+                "m_f_pitch_centre": buoyancy_model_added_mass(T, p)[1],
+                "energy_residual": np.nan}
+        for k, v in vals.items():
+            cols[k].append(float(v))
+    out = {k: np.array(v) for k, v in cols.items()}
+    out["period_s"] = np.asarray(periods, dtype=float)
+    out["k_d_static"] = p.water_density * p.g * p.width
+    out["k_d_pitch_static"] = p.water_density * p.g * p.width * p.length**2 / 3
+    out["natural_frequency"] = {}
+    for fam, load in (("heave", "uniform"), ("pitch_hinge", "triangular"),
+                      ("pitch_centre", "trapezoidal")):
+        T = thesis_intersection(p, load, n_modes)
+        out["natural_frequency"][fam] = {"period_s": T}
+    conv: dict[str, list] = {}
+    profiles: dict[str, dict] = {}
+    for T in CONVERGENCE_PERIODS:
+        conv[str(T)] = []
+        profiles[str(T)] = {}
+        for nm in CONVERGENCE_MODES:
+            r = _thesis_point(T, p, "uniform", nm)
+            conv[str(T)].append(abs(r.response_mid))
+            if nm in (20, 50, 80):       # Figs 8.2, 8.10: w(x), theta(x) on the listing's samples
+                x_rel = r.x * r.char_length / p.length
+                keep = x_rel <= 1.0
+                tri = _thesis_point(T, p, "triangular", nm)
+                profiles[str(T)][str(nm)] = {
+                    "x_over_L": x_rel[keep].tolist(),
+                    "w_abs_m": np.abs(r.response[keep]).tolist(),
+                    "theta_abs_rad": np.abs(tri.response[keep]).tolist()}
+    out["convergence"] = {"n_modes": list(CONVERGENCE_MODES), "w_mid_abs_m": conv}
+    out["profiles"] = profiles
+    return out
+
+
+def length_table(lengths: np.ndarray, p: Pontoon, n_modes: int = 80) -> dict:
+    """Natural-frequency coefficients vs pontoon length (``strip`` set; thesis Fig. 9.19)."""
+    from floatroad_runtime.hydro.sets import strip_table
+
+    t = strip_table(lengths, p.width, p.height, p.density, p.depth, p.water_density, p.g,
+                    n_modes=n_modes)
+    return {k: np.asarray(v) for k, v in t.items()}
+
+
+#: Method name -> table builder ``(periods, Pontoon, n_modes) -> dict``.
+METHODS: dict[str, Callable[..., dict]] = {"thesis": thesis_tables, "strip": strip_tables}
