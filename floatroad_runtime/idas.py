@@ -33,8 +33,11 @@ class _Integrators:
         self.dae = {"x": ca.vertcat(y, v, tau), "z": a, "p": ca.vertcat(F0, F1, T),
                     "ode": T * ca.vertcat(v, a, 1),
                     "alg": ca.mtimes(M, a) + ca.mtimes(C, v) + ca.mtimes(K, y) - F0 - tau * F1}
-        self.opts = {"reltol": reltol, "abstol": abstol, "calc_ic": True, **options}
+        # consistent algebraic states are computed here (z0 = M^-1 (F - C v - K y)), so IDAS
+        # does not need its own initial-condition solve at every call
+        self.opts = {"reltol": reltol, "abstol": abstol, "calc_ic": False, **options}
         self.n = n
+        self.C, self.K, self.m_diag = model.C, model.K, model.M.diagonal()
         self.get = lru_cache(maxsize=None)(self._build)
 
     def _build(self, m: int) -> ca.Function:
@@ -94,6 +97,8 @@ def integrate_idas(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np
 
 def _advance_from(ints, x, z, tau, T, m, f0, slope, n):
     """Integrate m scaled steps of length T from time-in-interval tau; states after each."""
+    y, v = x[:n], x[n:]
+    z = (f0 + tau * slope - ints.C @ v - ints.K @ y) / ints.m_diag    # consistent a
     res = ints.get(m)(x0=np.concatenate([x, [tau]]), z0=z,
                       p=np.concatenate([f0, slope, [T]]))
     xf = np.array(res["xf"])
