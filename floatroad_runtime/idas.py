@@ -33,9 +33,9 @@ class _Integrators:
         self.dae = {"x": ca.vertcat(y, v, tau), "z": a, "p": ca.vertcat(F0, F1, T),
                     "ode": T * ca.vertcat(v, a, 1),
                     "alg": ca.mtimes(M, a) + ca.mtimes(C, v) + ca.mtimes(K, y) - F0 - tau * F1}
-        # consistent algebraic states are computed here (z0 = M^-1 (F - C v - K y)), so IDAS
-        # does not need its own initial-condition solve at every call
-        self.opts = {"reltol": reltol, "abstol": abstol, "calc_ic": False, **options}
+        # z0 = M^-1 (F - C v - K y) is passed consistent; IDAS' own initial-condition solve
+        # (calc_ic) then converges at once and also sets the state derivatives
+        self.opts = {"reltol": reltol, "abstol": abstol, "calc_ic": True, **options}
         self.n = n
         self.C, self.K, self.m_diag = model.C, model.K, model.M.diagonal()
         self.get = lru_cache(maxsize=None)(self._build)
