@@ -79,9 +79,8 @@ class LoadEvaluator:
         """S (len(t) x 2N), sparse, with F(t) = S @ basis: axle loads P and P xi per pontoon."""
         t = np.atleast_1d(np.asarray(t, dtype=float))
         road = self.model.road
-        x = self.axles.positions(t, road.total_length)
-        rows, axle = np.nonzero(~np.isnan(x))          # only the axles that are on the road
-        idx, xi = self.model.locate(x[rows, axle])
+        rows, axle, x = self._on_road(t)
+        idx, xi = self.model.locate(x)
         weight = self.axles.loads[axle]
         if self.thesis_literal:
             since_entry = t[rows] - self.axles.start_times[axle]
@@ -91,6 +90,25 @@ class LoadEvaluator:
         return sps.coo_matrix((np.concatenate([weight, weight * xi]),
                                (np.concatenate([rows, rows]), np.concatenate([idx, n + idx]))),
                               shape=(t.size, 2 * n)).tocsr()
+
+    def _on_road(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(time index, axle index, x) of every axle on the road at the times t. For sorted t
+        (the usual case) each axle's time window is found by bisection: O(entries)."""
+        ax = self.axles
+        total = self.model.road.total_length
+        if t.size > 1 and np.any(np.diff(t) < 0):
+            x = ax.positions(t, total)
+            rows, axle = np.nonzero(~np.isnan(x))
+            return rows, axle, x[rows, axle]
+        lo = np.searchsorted(t, ax.start_times, side="left")
+        hi = np.searchsorted(t, ax.start_times + total / ax.speeds, side="right")
+        counts = hi - lo
+        axle = np.repeat(np.arange(lo.size), counts)
+        rows = np.concatenate([np.arange(a, b) for a, b in zip(lo, hi, strict=True)]) \
+            if counts.sum() else np.zeros(0, dtype=int)
+        s = np.clip(ax.speeds[axle] * (t[rows] - ax.start_times[axle]), 0.0, total)
+        x = np.where(ax.directions[axle] > 0, s, total - s)
+        return rows, axle, x
 
     def __call__(self, t: np.ndarray) -> np.ndarray:
         """F at times t, shape (len(t), n_dofs)."""

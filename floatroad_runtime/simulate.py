@@ -192,6 +192,9 @@ def modal_basis(model: Model) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
     A = state_matrix(model)
     lam, V = sl.eig(A)
     n = model.n_dofs
+    real = np.abs(lam.imag) <= 1e-12 * np.max(np.abs(lam))
+    lam = np.where(real, lam.real, lam)
+    V = np.where(real[None, :], V.real, V)       # real eigenvalue of a real A: real vector
     V_inv = np.linalg.inv(V)
     if np.linalg.norm(V, 1) * np.linalg.norm(V_inv, 1) > 1e10:
         raise InputError("method", "exact", "a diagonalizable model; this one has a defective "
@@ -242,10 +245,12 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         U[dirty] = 0.0
         np.add.at(U, pk, piece_contrib * np.exp(lam[None, :] * (t[pk + 1] - pb)[:, None]))
     Z = np.zeros((t.size, lam.size), dtype=complex)
-    for m in range(lam.size):
-        Z[1:, m] = ss.lfilter([1.0], [1.0, -pole[m]], U[:, m])
+    cplx = np.flatnonzero(lam.imag != 0)
+    for m in range(lam.size):   # real poles (overdamped modes) run in real arithmetic
+        u = U[:, m] if lam[m].imag != 0 else U[:, m].real
+        Z[1:, m] = ss.lfilter([1.0], [1.0, -(pole[m] if lam[m].imag != 0 else pole[m].real)], u)
     Vw = V * weight
-    X = Z.real @ Vw.real.T - Z.imag @ Vw.imag.T
+    X = Z.real @ Vw.real.T - Z[:, cplx].imag @ Vw[:, cplx].imag.T
     # states at the events: from the preceding grid point through the pieces up to the event
     EX = np.zeros((events.size, 2 * n))
     if events.size:
@@ -255,7 +260,7 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
             sel = np.flatnonzero((pk == k[e_i]) & (pb <= te + 1e-15))
             ez[e_i] += (piece_contrib[sel] * np.exp(lam[None, :] * (te - pb[sel])[:, None])
                         ).sum(0)
-        EX = ez.real @ Vw.real.T - ez.imag @ Vw.imag.T
+        EX = ez.real @ Vw.real.T - ez[:, cplx].imag @ Vw[:, cplx].imag.T
     stats = {"modes": int(lam.size), "split_steps": int(dirty.size)}
     return X[:, :n], X[:, n:], EX[:, :n], EX[:, n:], stats
 
