@@ -6,11 +6,11 @@ Equation of motion (eq 6.1 / 9.10), n = 2N-2 DOFs, in first-order form z = [y; y
     A = [[0, I], [-M^-1 K, -M^-1 C]],  B = [[0], [M^-1]]
 
 Between two load events F(t) is linear in t, so the solution over a step of length h is exact
-(first-order hold): z(h) = Phi z(0) + G0 F(0) + G1 F'(0), with Phi = e^{Ah}, G0 = int e^{A(h-s)}B ds,
-G1 = int e^{A(h-s)} B s ds, read off one matrix exponential of an augmented matrix. Every interval
-between events is cut into equal steps no longer than ``dt``; the event instants are grid points
-and the accelerations are evaluated on both sides of each (the load jumps there when the axle
-crosses a joint, and so does y'').
+(first-order hold): z(h) = Phi z(0) + G0 F(0) + G1 F'(0), with Phi = e^{Ah},
+G0 = int e^{A(h-s)} B ds, G1 = int e^{A(h-s)} B s ds, read off one matrix exponential of an
+augmented matrix. Every interval between events is cut into equal steps no longer than ``dt``;
+the event instants are grid points and the accelerations are evaluated on both sides of each
+(the load jumps there when the axle crosses a joint, and so does y'').
 
 This module uses only :class:`floatroad_runtime.model.Model` (the NumPy assembly and
 ``load_matrix``) - none of the CasADi transcription of the NLP - so that it verifies the optimum

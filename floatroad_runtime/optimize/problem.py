@@ -130,7 +130,6 @@ class DesignNLP:
         x = ca.MX.sym("x", sp.size)
         p = x * ca.DM(scale)
         sub = {}
-        g, names = [], []
         for c in tr.crossings:
             sub[f"acc{c.speed_kmh:g}"] = ks(c.acc, rho)
             sub[f"theta{c.speed_kmh:g}"] = ks(c.theta, rho)
