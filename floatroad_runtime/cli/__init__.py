@@ -15,7 +15,7 @@ import sys
 from floatroad_runtime.errors import InputError
 
 #: Subcommand modules, in the order ``--help`` lists them.
-SUBCOMMANDS = ("presets", "eig", "derive", "optimize")
+SUBCOMMANDS = ("presets", "eig", "derive", "sweep", "optimize")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,60 @@
+"""``floatroad-sim sweep``: parameter studies into one NetCDF dataset (thesis §9.4)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from floatroad_runtime.cli._common import add_config_arguments, config_from_args
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("sweep", help="parameter study over a [sweep] table (local or Dask)",
+                       description="Run every case of the [sweep] table (docs/sweep.md), write "
+                       "the labelled dataset case by case and a PNG figure.")
+    add_config_arguments(p)
+    p.add_argument("-o", "--output", metavar="OUT.nc",
+                   help="NetCDF store (default: [sweep] output or <config>.sweep.nc)")
+    p.add_argument("--resume", action="store_true", help="continue an interrupted sweep")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing store")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="run on an existing Dask cluster (e.g. tcp://127.0.0.1:8786)")
+    p.add_argument("--workers", type=int, metavar="N",
+                   help="local processes (default: all cores; 1 = in this process)")
+    p.add_argument("--plot", metavar="OUT.png", help="figure (default: OUT.nc with .png)")
+    p.add_argument("--no-plot", action="store_true", help="skip the figure")
+    p.add_argument("--joint-force-limit", type=float, metavar="N",
+                   help="draw a joint-force limit in the figure (thesis §9.5: 40e3)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--json", action="store_true", help="print a JSON summary on stdout")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from floatroad_runtime.errors import InputError
+    from floatroad_runtime.sweep import run_sweep
+    from floatroad_runtime.sweep_plot import plot_sweep
+    from floatroad_runtime.sweep_spec import parse_sweep
+
+    config = config_from_args(args)
+    spec = parse_sweep(config.source)
+    stem = Path(args.config).with_suffix("") if args.config else Path(config.road.name)
+    output = Path(args.output or spec.output or f"{stem}.sweep.nc")
+    if args.workers is not None and args.workers < 1:
+        raise InputError("--workers", args.workers, "a whole number >= 1")
+    ds = run_sweep(spec, output, scheduler=args.scheduler, workers=args.workers,
+                   resume=args.resume, overwrite=args.overwrite, progress=not args.no_progress)
+    figure = None
+    if not args.no_plot:
+        figure = plot_sweep(ds, args.plot or output.with_suffix(".png"), args.joint_force_limit)
+    n_pass = int(ds["comfort_pass"].sum())
+    if args.json:
+        print(json.dumps({"output": str(output), "figure": str(figure) if figure else None,
+                          "n_cases": spec.n_cases, "n_pass": n_pass,
+                          "dims": {p.dim: p.values.tolist() for p in spec.parameters}}))
+    else:
+        print(f"{spec.n_cases} cases -> {output}" + (f", figure {figure}" if figure else ""))
+        print(ds[["max_abs_acc_m_s2", "a_limit_m_s2", "max_abs_gradient_deg",
+                  "theta_limit_deg", "comfort_pass"]].to_dataframe().to_string())
+    return 0

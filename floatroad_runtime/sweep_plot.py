@@ -1,0 +1,69 @@
+"""PNG figures of a sweep like the thesis' Figs 9.18, 9.20, 9.21, VI.1-VI.3: the comfort
+quantities against the first swept parameter, one curve per speed (and per value of any further
+parameter), with the limits drawn (a_max of eq 9.1, theta_max of §9.1, and optionally a joint-force
+limit such as the 40 kN of §9.5)."""
+
+from __future__ import annotations
+
+import itertools
+import os
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+PANELS = (("max_abs_acc_m_s2", "a_limit_m_s2", "max. deck acceleration [m/s$^2$]"),
+          ("max_abs_gradient_deg", "theta_limit_deg", "max. gradient [deg]"),
+          ("max_joint_force_N", None, "max. joint force [N]"),
+          ("max_joint_internal_displacement_m", None, "max. joint internal displacement [m]"))
+
+
+def plot_sweep(ds: xr.Dataset, path: str | Path, joint_force_limit_N: float | None = None
+               ) -> Path:
+    """Write the figure of dataset ``ds`` to ``path`` (atomically); return the path."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    dims = [d for d in ds["done"].dims]
+    xdim = next((d for d in dims if d != "speed_kmh"), dims[0])
+    others = [d for d in dims if d != xdim]
+    x = ds[xdim]
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharex=True)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    combos = list(itertools.product(*[range(ds.sizes[d]) for d in others]))
+    for k, combo in enumerate(combos):
+        sel = dict(zip(others, combo, strict=True))
+        sub = ds.isel(sel)
+        label = ", ".join(f"{ds[d].attrs.get('parameter', d)} = {float(ds[d][i]):g}"
+                          for d, i in sel.items()) or None
+        color = colors[k % len(colors)]
+        for ax, (var, limit, title) in zip(axes.ravel(), PANELS, strict=True):
+            ax.plot(x, sub[var], "o-", color=color, label=label)
+            if limit is not None:
+                lim = sub[limit].values
+                lim_value = np.nanmax(lim) if np.isfinite(lim).any() else np.nan
+                ax.axhline(lim_value, color=color, ls="--", lw=1)
+            ax.set_ylabel(title)
+    if joint_force_limit_N is not None:
+        axes[1, 0].axhline(joint_force_limit_N, color="k", ls=":", lw=1,
+                           label=f"{joint_force_limit_N:g} N")
+    for ax in axes[1]:
+        ax.set_xlabel(f"{x.attrs.get('parameter', xdim)} [{x.attrs.get('units', '')}]")
+    if x.attrs.get("spacing") == "logspace":
+        for ax in axes.ravel():
+            ax.set_xscale("log")
+    for ax in axes.ravel():
+        ax.grid(True, alpha=0.3)
+    if combos and combos != [()]:
+        axes[0, 0].legend(fontsize=8)
+    fig.suptitle(f"{ds.attrs.get('scenario', '')} vehicle scenario; dashed: comfort limits "
+                 "(eq 9.1, §9.1)")
+    fig.tight_layout()
+    path = Path(path)
+    tmp = path.with_name(f".{path.stem}.tmp.{os.getpid()}{path.suffix}")
+    fig.savefig(tmp, dpi=120)
+    plt.close(fig)
+    os.replace(tmp, path)
+    return path
