@@ -24,6 +24,8 @@ class TranscriptionSettings:
         load events. The event instants are always grid points.
     tail_s : float
         Free vibration simulated after the rear axle has left the road [s].
+    tail_interval_s : float
+        The tail is cut into equal intervals no longer than this [s], each of ``substeps`` steps.
     ks_rho : float
         Kreisselmeier-Steinhauser parameter rho on the normalized quantities g = |q| / q_max:
         KS(g) = (1/rho) log sum exp(rho g) >= max g, at most log(n)/rho above it.
@@ -36,7 +38,8 @@ class TranscriptionSettings:
     """
 
     substeps: int = 8
-    tail_s: float = 1.0
+    tail_s: float = 2.0
+    tail_interval_s: float = 0.1
     ks_rho: float = 200.0
     margin: float = 0.02
     stations: str = "heave"
@@ -46,6 +49,9 @@ class TranscriptionSettings:
             raise InputError("optimize.transcription.substeps", self.substeps, "an integer >= 1")
         if not self.tail_s >= 0:
             raise InputError("optimize.transcription.tail_s", self.tail_s, "a number >= 0")
+        if not self.tail_interval_s > 0:
+            raise InputError("optimize.transcription.tail_interval_s", self.tail_interval_s,
+                             "a positive number")
         if not self.ks_rho > 0:
             raise InputError("optimize.transcription.ks_rho", self.ks_rho, "a positive number")
         if not 0 <= self.margin < 1:

@@ -154,7 +154,10 @@ class Transcription:
         for s_idx, speed in enumerate(self.speeds_kmh):
             v = speed / 3.6
             t = [(bounds[b] + self.axles.offsets_m[a]) / v for a, b in self.sched.events]
-            t.append(t[-1] + self.settings.tail_s)
+            n_tail = max(1, int(np.ceil(self.settings.tail_s / self.settings.tail_interval_s
+                                        - 1e-9)))
+            t_exit = t[-1]
+            t += [t_exit + self.settings.tail_s * (j / n_tail) for j in range(1, n_tail + 1)]
             fs, fe, hh = [], [], []
             for k in range(len(t) - 1):
                 f0, f1 = ca.SX.zeros(nd, 1), ca.SX.zeros(nd, 1)

@@ -1,0 +1,19 @@
+"""Small roads for the sweep and optimize tests (N = 5 keeps them cheap on 2 shared cores)."""
+
+from __future__ import annotations
+
+from floatroad_runtime.config import parse_config, with_overrides
+from floatroad_runtime.presets import preset_data
+
+SMALL_LENGTHS = [4.5, 5.5, 4.5, 5.5, 4.5]
+
+
+def small_data(**overrides) -> dict:
+    """thesis-final with five pontoons (App. V.1 hydrodynamic set, c = 4e5 Ns/m)."""
+    data = with_overrides(preset_data("thesis-final"), {"road.lengths": SMALL_LENGTHS})
+    data["name"] = "small"
+    return with_overrides(data, overrides)
+
+
+def small_road(**overrides):
+    return parse_config(small_data(**overrides)).road

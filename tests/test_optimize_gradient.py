@@ -1,0 +1,32 @@
+"""The NLP's constraint Jacobian (algorithmic differentiation through the event-split Newmark
+recursion and the KS aggregation) against central finite differences (issue 6 acceptance)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from floatroad_runtime.optimize.design import DesignSpace, length_groups
+from floatroad_runtime.optimize.problem import DesignNLP
+from floatroad_runtime.optimize.scenario import DESIGN_AXLES
+from tests._roads import small_road
+
+
+def test_constraint_jacobian_matches_central_differences_to_1e_5():
+    road = small_road()
+    space = DesignSpace(road, length_groups("each", 5), ("c_cl", "c_int", "k_cl", "k_int"))
+    nlp = DesignNLP(space, DESIGN_AXLES, (50.0, 120.0))
+    p = space.initial() * np.array([1.0, 1.02, 0.97, 1.01, 1.03, 1.1, 0.8, 1.5, 2.0])
+    J = nlp.constraint_jacobian(p)
+    assert J.shape == (len(nlp.constraint_names), space.size)
+    fd = np.empty_like(J)
+    for k in range(space.size):
+        h = 1e-5 * space.scale[k]
+        e = np.zeros(space.size)
+        e[k] = h
+        fd[:, k] = (nlp.constraints(p + e) - nlp.constraints(p - e)) / (2 * h)
+    # entry by entry, relative to the entry (floored at 1e-12 of the row's largest entry so
+    # that an exact structural zero compares absolutely)
+    row_scale = np.abs(fd).max(axis=1, keepdims=True)
+    assert np.all(row_scale > 0)
+    rel = np.abs(J - fd) / np.maximum(np.abs(fd), 1e-12 * row_scale)
+    assert rel.max() < 1e-5, (rel.max(), np.unravel_index(rel.argmax(), rel.shape))
