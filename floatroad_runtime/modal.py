@@ -14,8 +14,10 @@ import scipy.linalg as sl
 
 from floatroad_runtime.model import Model
 
-#: |Re(lambda)| below this (relative to |lambda|) counts as undamped, not unstable
+#: Re(lambda) below this, relative to the largest |lambda| of the system, counts as zero
 STABILITY_TOLERANCE = 1e-9
+#: |lambda| below this, relative to the largest |lambda|, is a rigid-body mode
+RIGID_TOLERANCE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -29,6 +31,8 @@ class Mode:
 
     lam: complex
     shape: np.ndarray
+    #: largest |lambda| of the system [1/s], the scale for round-off decisions
+    scale: float = 1.0
 
     @property
     def omega_thesis(self) -> complex:
@@ -55,7 +59,13 @@ class Mode:
 
     @property
     def stable(self) -> bool:
-        return bool(self.lam.real <= STABILITY_TOLERANCE * max(abs(self.lam), 1.0))
+        return bool(self.lam.real <= STABILITY_TOLERANCE * self.scale or self.is_rigid)
+
+    @property
+    def is_rigid(self) -> bool:
+        """A rigid-body mode of a mechanism (lambda = 0 up to the eigen-solver's round-off,
+        which is ~sqrt(eps) for the Jordan block of a zero eigenvalue)."""
+        return bool(abs(self.lam) <= RIGID_TOLERANCE * self.scale)
 
     def as_dict(self) -> dict[str, float | bool]:
         om = self.omega_thesis
@@ -78,12 +88,13 @@ def modes(model: Model) -> list[Mode]:
     """All modes, sorted by damped frequency |Im lambda| then by Re lambda."""
     lam, vec = sl.eig(state_matrix(model))
     n = model.n_dofs
+    scale = max(float(np.max(np.abs(lam))), 1.0)
     keep = lam.imag <= 0
     out = []
     for value, v in zip(lam[keep], vec[:, keep].T, strict=True):
         shape = v[:n]
-        scale = shape[np.argmax(np.abs(shape))]
-        out.append(Mode(complex(value), shape / scale if abs(scale) > 0 else shape))
+        top = shape[np.argmax(np.abs(shape))]
+        out.append(Mode(complex(value), shape / top if abs(top) > 0 else shape, scale))
     return sorted(out, key=lambda m: (abs(m.lam.imag), m.lam.real))
 
 

@@ -1,4 +1,4 @@
-"""``python -m floatroad_runtime.cli``: the same as ``floatroad-sim``."""
+"""``python -m floatroad_runtime.cli`` = ``floatroad-sim``."""
 
 import sys
 
