@@ -10,13 +10,18 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from floatroad_runtime.comfort import ComfortLimits
 from floatroad_runtime.config import parse_config
-from floatroad_runtime.optimize.exact import crossing_maxima
-from floatroad_runtime.optimize.scenario import DESIGN_AXLES, Axles
+from floatroad_runtime.evaluate import evaluate
+from floatroad_runtime.model import Model
+from floatroad_runtime.traffic import DESIGN_CAR, Traffic
 
 #: output name -> (units, description)
 OUTPUTS = {
-    "max_abs_acc_m_s2": ("m/s^2", "maximum vertical deck acceleration at the stations"),
+    "max_abs_acc_m_s2": ("m/s^2", "maximum vertical deck acceleration of the criterion "
+                         "(heave: thesis a_c at the centres of the intermediate pontoons; "
+                         "ends: whole deck)"),
+    "max_abs_acc_whole_deck_m_s2": ("m/s^2", "maximum vertical acceleration over the whole deck"),
     "max_abs_gradient_deg": ("deg", "maximum pontoon rotation (deck gradient)"),
     "max_joint_force_N": ("N", "maximum joint force k Delta + c Delta' (eqs 9.12-9.15)"),
     "max_joint_internal_displacement_m": ("m", "maximum relative displacement across a joint"),
@@ -26,27 +31,25 @@ OUTPUTS = {
 }
 
 
-def platoon(axles: Axles, spacing_m: float, n_vehicles: int) -> Axles:
-    """``n_vehicles`` copies of a vehicle, front axles ``spacing_m`` apart (thesis §9.4.3)."""
-    loads, offsets = [], []
-    for k in range(n_vehicles):
-        loads += list(axles.loads_N)
-        offsets += [k * spacing_m + d for d in axles.offsets_m]
-    return Axles(tuple(loads), tuple(offsets), f"{n_vehicles} x {axles.name} at {spacing_m} m")
-
-
 def comfort_case(case: Mapping[str, Any]) -> dict[str, float]:
-    """Exact response of one case (:func:`floatroad_runtime.optimize.exact.crossing_maxima`)."""
-    road = parse_config(case["config"]).road
+    """Response of one case by :func:`floatroad_runtime.evaluate.evaluate` (exact method):
+    the design car alone, or a platoon of ``n_vehicles`` at ``spacing_m`` (thesis §9.4.3)."""
+    model = Model(parse_config(case["config"]).road)
     sc = case["scenario"]
-    axles = DESIGN_AXLES
+    speed = float(sc["speed_kmh"])
     if sc["kind"] == "platoon":
-        axles = platoon(DESIGN_AXLES, float(sc["spacing_m"]), int(sc["n_vehicles"]))
-    c = crossing_maxima(road, axles, float(sc["speed_kmh"]), float(sc["dt"]),
-                        float(sc["tail_s"]), str(sc["stations"]))
-    return {"max_abs_acc_m_s2": c.max_abs_acc_m_s2,
-            "max_abs_gradient_deg": c.max_abs_gradient_deg,
-            "max_joint_force_N": c.max_joint_force_N,
-            "max_joint_internal_displacement_m": c.max_joint_internal_displacement_m,
-            "a_limit_m_s2": c.a_limit_m_s2, "theta_limit_deg": c.theta_limit_deg,
-            "comfort_pass": float(c.passes())}
+        traffic = Traffic.stream(DESIGN_CAR, speed, float(sc["spacing_m"]),
+                                 n_vehicles=int(sc["n_vehicles"]))
+    else:
+        traffic = Traffic.single(DESIGN_CAR, speed)
+    t_end = traffic.last_exit_time(model.road.total_length) + float(sc["tail_s"])
+    whole = sc["stations"] == "ends"
+    s = evaluate(model, traffic, dt=float(sc["dt"]), method="exact", t_end=t_end,
+                 limits=ComfortLimits(whole_deck=whole), speed_kmh=speed)
+    return {"max_abs_acc_m_s2": s["max_abs_acc_m_s2"] if whole else s["max_abs_acc_thesis_m_s2"],
+            "max_abs_acc_whole_deck_m_s2": s["max_abs_acc_m_s2"],
+            "max_abs_gradient_deg": s["max_abs_gradient_deg"],
+            "max_joint_force_N": s["max_joint_force_N"],
+            "max_joint_internal_displacement_m": s["max_joint_internal_displacement_m"],
+            "a_limit_m_s2": s["a_limit_m_s2"], "theta_limit_deg": s["theta_limit_deg"],
+            "comfort_pass": float(s["comfort_pass"])}

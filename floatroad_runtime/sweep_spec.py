@@ -8,7 +8,7 @@
     speeds_kmh = [80]            # a dimension of its own unless "speed_kmh" is swept
     spacing_m = 49.9             # platoon only (sweepable as "spacing_m")
     n_vehicles = 5               # platoon only
-    stations = "heave"           # acceleration stations (floatroad_runtime.optimize.exact)
+    stations = "heave"           # acceleration criterion (floatroad_runtime.optimize.stations)
     dt = 0.001                   # largest step of the exact propagator [s]
     tail_s = 2.0                 # free vibration after the last axle has left [s]
     [sweep.parameters]
@@ -239,8 +239,8 @@ def parse_sweep(data: Mapping[str, Any]) -> SweepSpec:
                      float(table.get("spacing_m", 50.0)), int(table.get("n_vehicles", 5)),
                      str(table.get("stations", "heave")), float(table.get("dt", 1e-3)),
                      float(table.get("tail_s", 2.0)), table.get("output"))
-    if spec.stations not in ("heave", "centres", "ends"):
-        raise InputError("sweep.stations", spec.stations, "one of heave, centres, ends")
+    if spec.stations not in ("heave", "ends"):
+        raise InputError("sweep.stations", spec.stations, "one of heave, ends")
     # validate the extreme cases now rather than in a worker an hour later
     for index in {0, spec.n_cases - 1}:
         parse_config(spec.case(index)["config"])

@@ -4,11 +4,11 @@ recursion and the KS aggregation) against central finite differences (issue 6 ac
 from __future__ import annotations
 
 import numpy as np
+from _roads import small_road
 
 from floatroad_runtime.optimize.design import DesignSpace, length_groups
 from floatroad_runtime.optimize.problem import DesignNLP
 from floatroad_runtime.optimize.scenario import DESIGN_AXLES
-from tests._roads import small_road
 
 
 def test_constraint_jacobian_matches_central_differences_to_1e_5():
@@ -20,7 +20,9 @@ def test_constraint_jacobian_matches_central_differences_to_1e_5():
     assert J.shape == (len(nlp.constraint_names), space.size)
     fd = np.empty_like(J)
     for k in range(space.size):
-        h = 1e-5 * space.scale[k]
+        # step 1e-4 in the scaled variable: truncation ~h^2 and round-off ~eps/h are both
+        # below 1e-7 of the weakest entries (d/dk_int ~ 2e-10 per N/m); 1e-5 is round-off bound
+        h = 1e-4 * space.scale[k]
         e = np.zeros(space.size)
         e[k] = h
         fd[:, k] = (nlp.constraints(p + e) - nlp.constraints(p - e)) / (2 * h)

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import xarray as xr
+from _roads import small_data
 
 from floatroad_runtime.sweep import run_sweep
 from floatroad_runtime.sweep_spec import parse_sweep
-from tests._roads import small_data
 
 distributed = pytest.importorskip("distributed")
 

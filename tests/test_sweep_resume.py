@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import xarray as xr
+from _roads import small_data
 
 from floatroad_runtime.errors import InputError
 from floatroad_runtime.sweep import run_sweep
 from floatroad_runtime.sweep_spec import parse_sweep
-from tests._roads import small_data
 
 OUTPUTS = {"value": ("1", "a cheap function of the case"), "speed": ("km/h", "speed")}
 CALLS: list[int] = []

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from _roads import small_data
 
 from floatroad_runtime.config import parse_config
 from floatroad_runtime.errors import InputError
 from floatroad_runtime.sweep_spec import apply_parameter, parse_sweep
-from tests._roads import small_data
 
 
 def _spec(**sweep):

@@ -3,18 +3,17 @@
 Layers (each module one job; arrows = "imports"):
 
     scenario     design vehicle, design speeds, comfort limits (eq 9.1), load-event order
-    exact        exact first-order-hold re-simulation (NumPy/SciPy; verification)  <- scenario
+    stations     acceleration stations (thesis a_c or whole deck), theta DOFs
     design       decision vector <-> road (length groups, c_cl, c_int, k_cl, k_int)
     settings     frozen solver settings (transcription, IPOPT, verification)
-    transcription  event-split Newmark response as CasADi expressions + KS  <- design, exact
+    transcription  event-split Newmark response as CasADi expressions + KS  <- design, stations
     problem      the NLP and one IPOPT run                                 <- transcription
-    verify       exact maxima against the limits                           <- exact
+    verify       re-simulation by floatroad_runtime.evaluate (exact), limits
     run          [optimize] table -> multistart -> verification -> result  <- all above
     report       text table of a result
 """
 
 from floatroad_runtime.optimize.design import DesignSpace, length_groups
-from floatroad_runtime.optimize.exact import Crossing, crossing_maxima, simulate_crossing
 from floatroad_runtime.optimize.problem import DesignNLP, Limits, Solution
 from floatroad_runtime.optimize.run import OptimizeRequest, OptimizeResult, optimize, parse_optimize
 from floatroad_runtime.optimize.scenario import (
@@ -29,10 +28,10 @@ from floatroad_runtime.optimize.settings import (
     TranscriptionSettings,
     VerificationSettings,
 )
-from floatroad_runtime.optimize.verify import Verification, verify
+from floatroad_runtime.optimize.verify import Crossing, Verification, crossing, verify
 
 __all__ = ["DESIGN_AXLES", "DESIGN_SPEEDS_KMH", "Axles", "Crossing", "DesignNLP", "DesignSpace",
            "IpoptSettings", "Limits", "OptimizeRequest", "OptimizeResult", "Solution",
            "TranscriptionSettings", "Verification", "VerificationSettings", "a_limit",
-           "crossing_maxima", "length_groups", "optimize", "parse_optimize",
-           "simulate_crossing", "theta_limit_deg", "verify"]
+           "crossing", "length_groups", "optimize", "parse_optimize", "theta_limit_deg",
+           "verify"]

@@ -55,7 +55,7 @@ def format_result(result: OptimizeResult) -> str:
         lines.append("  " + ", ".join(f"{q}_cl = {r.joints[q][0]:.6g}, {q}_int = "
                                       f"{r.joints[q][mid]:.6g}" for q in r.joints))
         lines.extend(_table(ver))
-        for f in ver.failures():
+        for f in ver.failures(result.request.limits):
             lines.append(f"  violated: {f}")
     lines.append("")
     lines.append(f"stability of the optimum: {result.unstable_modes} unstable mode(s), "

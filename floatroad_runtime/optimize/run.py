@@ -211,14 +211,14 @@ class OptimizeResult:
             "c_cl": joint("c", 0), "c_int": joint("c", mid),
             "k_cl": joint("k", 0), "k_int": joint("k", mid),
             "verified": self.best.verification.as_json(),
-            "failures": self.best.verification.failures(),
+            "failures": self.best.verification.failures(self.request.limits),
             "baseline": {"lengths_m": base.lengths.tolist(),
                          "total_length_m": base.total_length,
                          "c_cl": float(base.joints["c"][0]) if "c" in base.joints else None,
                          "c_int": float(base.joints["c"][mid]) if "c" in base.joints else None,
                          "verified": self.baseline.as_json(),
                          "feasible": self.baseline.feasible,
-                         "failures": self.baseline.failures()},
+                         "failures": self.baseline.failures(self.request.limits)},
             "starts": [{"start": c.solution.start.tolist(), "p": c.solution.p.tolist(),
                         "ipopt_status": c.solution.status,
                         "iterations": c.solution.iterations,
@@ -262,7 +262,7 @@ def optimize(road: RoadParameters, request: OptimizeRequest) -> OptimizeResult:
         sol = nlp.solve(p0)
         ver = verify(request.space.road(sol.p), request.axles, request.speeds_kmh, **check)
         log.info("start %s: verified %s %s", np.round(p0, 4).tolist(), ver.feasible,
-                 ver.failures())
+                 ver.failures(request.limits))
         candidates.append(Candidate(sol, ver))
     status, best = _choose(candidates)
     baseline = verify(road, request.axles, request.speeds_kmh, **check)

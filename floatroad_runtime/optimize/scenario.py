@@ -18,11 +18,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from floatroad_runtime.comfort import ComfortLimits
 from floatroad_runtime.errors import InputError
+from floatroad_runtime.evaluate import DESIGN_SPEEDS_KMH
+from floatroad_runtime.traffic import DESIGN_CAR, Vehicle
 
-#: design speeds of thesis §9.4.2 [km/h]
-DESIGN_SPEEDS_KMH = (30.0, 50.0, 80.0, 100.0, 120.0)
-G = 9.81
+__all__ = ["DESIGN_AXLES", "DESIGN_SPEEDS_KMH", "Axles", "Schedule", "a_limit", "axles_of",
+           "schedule", "theta_limit_deg"]
 
 
 @dataclass(frozen=True)
@@ -56,18 +58,23 @@ class Axles:
         return float(self.offsets_m[-1])
 
 
-#: The thesis design car (§7, App. V.3: 1990 kg, two axles of 9761 N, wheelbase 2.76 m).
-DESIGN_AXLES = Axles((9761.0, 9761.0), (0.0, 2.76), "design car")
+def axles_of(vehicle: Vehicle) -> Axles:
+    """The axles of a :class:`floatroad_runtime.traffic.Vehicle`."""
+    return Axles(tuple(vehicle.axle_loads), tuple(vehicle.axle_offsets), vehicle.name)
 
 
-def a_limit(speed_kmh: float, g: float = G) -> float:
+#: The thesis design car (§7.1: 1990 kg, two equal axles, wheelbase 2.76 m).
+DESIGN_AXLES = axles_of(DESIGN_CAR)
+
+
+def a_limit(speed_kmh: float) -> float:
     """Vertical deck acceleration limit a_max(c) = (80/c)^2 0.1 g [m/s^2] (thesis eq 9.1)."""
-    return (80.0 / speed_kmh) ** 2 * 0.1 * g
+    return ComfortLimits().acceleration_limit(speed_kmh)
 
 
 def theta_limit_deg(speed_kmh: float) -> float:
     """Deck gradient limit [deg]: 1.8 up to 80 km/h, 1.35 above (thesis §9.1)."""
-    return 1.8 if speed_kmh <= 80.0 else 1.35
+    return ComfortLimits().gradient_limit(speed_kmh)
 
 
 @dataclass(frozen=True)

@@ -33,8 +33,8 @@ class TranscriptionSettings:
         Back-off: the NLP requires KS(g) <= 1 - margin, covering the discretization error that the
         exact verification measures.
     stations : str
-        Acceleration stations (:data:`.exact.STATION_SETS`): "heave" (the thesis' a_c, eq 9.11),
-        "centres" (all pontoon centres) or "ends" (the whole deck).
+        Acceleration stations (:data:`.stations.STATION_SETS`): "heave" (the thesis' a_c,
+        eq 9.11) or "ends" (the whole deck).
     """
 
     substeps: int = 8
@@ -56,9 +56,9 @@ class TranscriptionSettings:
             raise InputError("optimize.transcription.ks_rho", self.ks_rho, "a positive number")
         if not 0 <= self.margin < 1:
             raise InputError("optimize.transcription.margin", self.margin, "in [0, 1)")
-        if self.stations not in ("heave", "centres", "ends"):
+        if self.stations not in ("heave", "ends"):
             raise InputError("optimize.transcription.stations", self.stations,
-                             "one of heave, centres, ends")
+                             "one of heave, ends")
 
 
 @dataclass(frozen=True)
@@ -100,7 +100,7 @@ class IpoptSettings:
 
 @dataclass(frozen=True)
 class VerificationSettings:
-    """The independent exact re-simulation of every optimum (:mod:`.exact`).
+    """The independent exact re-simulation of every optimum (:mod:`.verify`).
 
     Attributes
     ----------
@@ -108,10 +108,13 @@ class VerificationSettings:
         Largest time step of the exact first-order-hold propagator [s].
     tail_s : float
         Free vibration simulated after the vehicle has left the road [s].
+    method : str
+        :func:`floatroad_runtime.simulate.simulate` method ("exact": LTI propagator).
     """
 
     dt: float = 1e-3
     tail_s: float = 2.0
+    method: str = "exact"
 
     def __post_init__(self) -> None:
         if not self.dt > 0:

@@ -35,9 +35,9 @@ import numpy as np
 from floatroad_runtime.model import generated_module, pontoon_dofs, pontoon_kind
 from floatroad_runtime.model_casadi import assemble_road
 from floatroad_runtime.optimize.design import DesignSpace
-from floatroad_runtime.optimize.exact import station_points, theta_indices
 from floatroad_runtime.optimize.scenario import Axles, Schedule, a_limit, schedule, theta_limit_deg
 from floatroad_runtime.optimize.settings import TranscriptionSettings
+from floatroad_runtime.optimize.stations import station_points, theta_indices
 
 
 def _interval_function(n: int, m: int) -> ca.Function:
@@ -142,8 +142,7 @@ class Transcription:
             starts.append(starts[-1] + L)
         bounds = starts + [starts[-1] + lengths[-1]]
         rows = []
-        for i, xi in station_points(road, self.settings.stations):
-            frac = xi / float(road.lengths[i])        # 0, 1/2 or 1 of the (variable) length
+        for i, frac in station_points(road, self.settings.stations):
             rows.append(_load(gen, lengths, starts, i, n, starts[i] + frac * lengths[i], nd).T)
         E = ca.vertcat(*rows)
         D_rel, D_c = self._joint_measures(gen, lengths, road.height)
@@ -208,7 +207,7 @@ class Transcription:
         out = acc_fun(zero, zero, d[f"Fs{s_idx}"], d[f"Fe{s_idx}"], d[f"h{s_idx}"],
                       d["M"], d["C"], d["K"])
         acc, ys, vs = out[2], out[3], out[4]
-        a_lim = a_limit(speed, self.space.base.water.g)
+        a_lim = a_limit(speed)
         th = theta_indices(self.n)
         theta = ys[th.tolist(), :] * (180.0 / np.pi / theta_limit_deg(speed))
         rel = ca.mtimes(d["D_rel"], ys)
