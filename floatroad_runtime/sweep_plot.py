@@ -1,7 +1,9 @@
-"""PNG figures of a sweep like the thesis' Figs 9.18, 9.20, 9.21, VI.1-VI.3: the comfort
-quantities against the first swept parameter, one curve per speed (and per value of any further
-parameter), with the limits drawn (a_max of eq 9.1, theta_max of §9.1, and optionally a joint-force
-limit such as the 40 kN of §9.5)."""
+"""PNG figures of a sweep like the thesis' Figs 9.18, 9.20, 9.21, VI.1-VI.3.
+
+The comfort quantities against the first swept parameter, one curve per speed (and per value of
+any further parameter; dotted: the whole-deck acceleration beside the thesis' a_c), with the
+limits drawn (a_max of eq 9.1, theta_max of §9.1, optionally a joint-force limit such as the
+40 kN of §9.5)."""
 
 from __future__ import annotations
 
@@ -41,6 +43,11 @@ def plot_sweep(ds: xr.Dataset, path: str | Path, joint_force_limit_N: float | No
         color = colors[k % len(colors)]
         for ax, (var, limit, title) in zip(axes.ravel(), PANELS, strict=True):
             ax.plot(x, sub[var], "o-", color=color, label=label)
+            whole = "max_abs_acc_whole_deck_m_s2"
+            if (var == "max_abs_acc_m_s2" and whole in sub
+                    and ds.attrs.get("stations") != "ends"):
+                ax.plot(x, sub[whole], "s:", color=color, ms=3,
+                        label="whole deck" if k == 0 else None)
             if limit is not None:
                 lim = sub[limit].values
                 lim_value = np.nanmax(lim) if np.isfinite(lim).any() else np.nan
@@ -56,8 +63,7 @@ def plot_sweep(ds: xr.Dataset, path: str | Path, joint_force_limit_N: float | No
             ax.set_xscale("log")
     for ax in axes.ravel():
         ax.grid(True, alpha=0.3)
-    if combos and combos != [()]:
-        axes[0, 0].legend(fontsize=8)
+    axes[0, 0].legend(fontsize=8)
     fig.suptitle(f"{ds.attrs.get('scenario', '')} vehicle scenario; dashed: comfort limits "
                  "(eq 9.1, §9.1)")
     fig.tight_layout()

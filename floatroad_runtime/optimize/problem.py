@@ -204,7 +204,8 @@ class DesignNLP:
         wall = time.perf_counter() - t0
         stats = self.solver.stats()
         z = np.asarray(res["x"]).ravel()
-        p = z[:sp.size] * self.scale
+        # IPOPT relaxes bounds by bound_relax_factor (1e-8): report the design inside them
+        p = np.clip(z[:sp.size] * self.scale, sp.lower, sp.upper)
         sol = Solution(start=p0, p=p, status=str(stats["return_status"]),
                        success=bool(stats["success"]), objective=float(res["f"]),
                        constraints=np.asarray(res["g"]).ravel(),
