@@ -13,11 +13,14 @@
     tail_s = 2.0                 # free vibration after the last axle has left [s]
     [sweep.parameters]
     c_int = { logspace = [3, 6, 7] }     # or a list, or { linspace = [start, stop, num] }
+    # linked parameters (Fig. 9.21, eq 9.10: L^i = L^{2,19} - 1 m):
+    # "L[2,19]" = { values = [5.0, 5.5, 6.0], also = { "L[1,3-18,20]" = -1.0 } }
 
 Parameter names: ``speed_kmh``, ``spacing_m``; ``c``, ``k`` (every joint), ``c_cl``, ``c_int``,
-``k_cl``, ``k_int``; ``L[2,19]`` (1-based pontoon numbers sharing one length; ``L[all]`` for every
-pontoon); any dotted configuration key such as ``hydro.damping_pitch_intermediate`` or
-``water.depth``. The cases are the outer product of all value lists, in C order.
+``k_cl``, ``k_int``; ``L[2,19]`` (1-based pontoon numbers sharing one length, ranges allowed:
+``L[1,3-18,20]``; ``L[all]`` for every pontoon); any dotted configuration key such as
+``hydro.damping_pitch_intermediate`` or ``water.depth``. The cases are the outer product of all
+value lists, in C order.
 """
 
 from __future__ import annotations
@@ -41,7 +44,7 @@ SCENARIO_PARAMETERS = ("speed_kmh", "spacing_m")
 JOINT_ALIASES = {"c": ("c", None), "k": ("k", None), "c_cl": ("c", "closing"),
                  "c_int": ("c", "intermediate"), "k_cl": ("k", "closing"),
                  "k_int": ("k", "intermediate")}
-_LENGTH = re.compile(r"^L\[(all|\d+(?:\s*,\s*\d+)*)\]$")
+_LENGTH = re.compile(r"^L\[(all|\d+(?:-\d+)?(?:\s*,\s*\d+(?:-\d+)?)*)\]$")
 
 
 @dataclass(frozen=True)
@@ -57,12 +60,16 @@ class SweepParameter:
     values : (n,) array
     spacing : str
         "list", "linspace" or "logspace" (for the plot axis).
+    linked : tuple of (str, float)
+        Further parameters set to value + offset in the same case (e.g. the thesis' eq 9.10
+        rule L^i = L^{2,19} - 1 m of Fig. 9.21).
     """
 
     name: str
     dim: str
     values: np.ndarray
     spacing: str = "list"
+    linked: tuple[tuple[str, float], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -102,6 +109,9 @@ class SweepSpec:
         "scenario": {...}} - everything a case function needs, picklable."""
         idx = np.unravel_index(index, self.shape)
         values = {p.name: float(p.values[i]) for p, i in zip(self.parameters, idx, strict=True)}
+        for p, i in zip(self.parameters, idx, strict=True):
+            for other, offset in p.linked:
+                values[other] = float(p.values[i]) + offset
         scenario = {"kind": self.scenario, "speed_kmh": None, "spacing_m": self.spacing_m,
                     "n_vehicles": self.n_vehicles, "stations": self.stations, "dt": self.dt,
                     "tail_s": self.tail_s}
@@ -121,7 +131,8 @@ class SweepSpec:
         return json.dumps({"base": self.base, "scenario": self.scenario,
                            "spacing_m": self.spacing_m, "n_vehicles": self.n_vehicles,
                            "stations": self.stations, "dt": self.dt, "tail_s": self.tail_s,
-                           "parameters": [[p.name, p.values.tolist()] for p in self.parameters]},
+                           "parameters": [[p.name, p.values.tolist(), list(p.linked)]
+                                          for p in self.parameters]},
                           sort_keys=True, default=float)
 
 
@@ -159,8 +170,11 @@ def apply_parameter(data: dict, name: str, value: float) -> dict:
             road["lengths"] = [road.pop("length")] * road.pop("n_pontoons")
         lengths = list(road["lengths"])
         road.pop("n_pontoons", None)
-        which = range(1, len(lengths) + 1) if m.group(1) == "all" else [
-            int(s) for s in m.group(1).split(",")]
+        which: list[int] = []
+        for part in (m.group(1).split(",") if m.group(1) != "all" else
+                     [f"1-{len(lengths)}"]):
+            lo, _, hi = part.strip().partition("-")
+            which += list(range(int(lo), int(hi or lo) + 1))
         for i in which:
             if not 1 <= i <= len(lengths):
                 raise InputError(f"sweep.parameters.{name}", i,
@@ -175,7 +189,24 @@ def apply_parameter(data: dict, name: str, value: float) -> dict:
     return with_overrides(data, {name: value})
 
 
+def _linked(spec: Any, where: str) -> tuple[Any, tuple[tuple[str, float], ...]]:
+    """Split ``{<values>, also = {name = offset}}`` into the values spec and the links."""
+    if not isinstance(spec, Mapping) or "also" not in spec:
+        return spec, ()
+    also = spec["also"]
+    if not isinstance(also, Mapping) or not also or any(
+            isinstance(v, bool) or not isinstance(v, (int, float)) for v in also.values()):
+        raise InputError(f"{where}.also", also, "a table of parameter = offset")
+    for name in also:
+        if name in SCENARIO_PARAMETERS:
+            raise InputError(f"{where}.also.{name}", also[name], "a road parameter")
+    rest = {k: v for k, v in spec.items() if k != "also"}
+    return rest, tuple((str(k), float(v)) for k, v in also.items())
+
+
 def _values(spec: Any, where: str) -> tuple[np.ndarray, str]:
+    if isinstance(spec, Mapping) and set(spec) == {"values"}:
+        spec = spec["values"]
     if isinstance(spec, list):
         if not spec or any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in spec):
             raise InputError(where, spec, "a non-empty list of numbers")
@@ -212,8 +243,9 @@ def parse_sweep(data: Mapping[str, Any]) -> SweepSpec:
         raise InputError("sweep.parameters", params_t, "a table of parameter = values")
     params = []
     for name, spec in params_t.items():
+        spec, linked = _linked(spec, f"sweep.parameters.{name}")
         values, spacing = _values(spec, f"sweep.parameters.{name}")
-        params.append(SweepParameter(name, _dim_name(name), values, spacing))
+        params.append(SweepParameter(name, _dim_name(name), values, spacing, linked))
     if "speed_kmh" not in params_t:
         values, spacing = _values(table.get("speeds_kmh", [30, 50, 80, 100, 120]),
                                   "sweep.speeds_kmh")

@@ -26,9 +26,10 @@ log = logging.getLogger(__name__)
 def empty_dataset(spec: SweepSpec, outputs: Mapping[str, tuple[str, str]]) -> xr.Dataset:
     """All outputs NaN, ``done`` = 0, coordinates and attributes from ``spec``."""
     dims = [p.dim for p in spec.parameters]
-    coords = {p.dim: (p.dim, p.values.copy(), {"parameter": p.name, "spacing": p.spacing,
-                                               "units": _units(p.name)})
-              for p in spec.parameters}
+    coords = {p.dim: (p.dim, p.values.copy(), {
+        "parameter": p.name, "spacing": p.spacing, "units": _units(p.name),
+        "linked": ", ".join(f"{n} = value {o:+g}" for n, o in p.linked)})
+        for p in spec.parameters}
     data = {name: (dims, np.full(spec.shape, np.nan), {"units": u, "long_name": d})
             for name, (u, d) in outputs.items()}
     data["done"] = (dims, np.zeros(spec.shape, dtype=np.int8),

@@ -67,3 +67,13 @@ def test_bad_tables_are_rejected_by_name(sweep, field):
 def test_unknown_key_message_lists_allowed_keys():
     with pytest.raises(InputError, match="allowed keys: parameters, scenario"):
         _spec(parameters={"c": [1.0]}, colour=1)
+
+
+def test_linked_lengths_of_fig_9_21():
+    """Fig. 9.21 / eq 9.10: L^i = L^{2,19} - 1 m for the other pontoons, in the same case."""
+    spec = _spec(parameters={"L[2,4]": {"values": [5.0, 6.0],
+                                        "also": {"L[1,3-3,5]": -1.0}}}, speeds_kmh=[120])
+    assert spec.shape == (2, 1)
+    road = parse_config(spec.case(1)["config"]).road
+    assert road.lengths.tolist() == [5.0, 6.0, 5.0, 6.0, 5.0]
+    assert spec.case(0)["values"]["L[1,3-3,5]"] == 4.0
