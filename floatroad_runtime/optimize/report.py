@@ -47,7 +47,8 @@ def format_result(result: OptimizeResult) -> str:
         lines.append(f"  start {k}: IPOPT {c.solution.status}, {c.solution.iterations} iterations,"
                      f" {c.solution.wall_time_s:.1f} s, objective {c.solution.objective:.6g}, "
                      f"exact verification {'pass' if c.verification.feasible else 'FAIL'}")
-    for title, r, ver in (("optimum", road, result.best.verification),
+    head = "optimum" if result.status == "success" else "best point (NOT a verified optimum)"
+    for title, r, ver in ((head, road, result.best.verification),
                           ("baseline", base, result.baseline)):
         lines.append("")
         lines.append(f"{title}: total length {r.total_length:.4f} m; L = {_lengths(r.lengths)}")

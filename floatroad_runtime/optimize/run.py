@@ -164,7 +164,8 @@ class OptimizeResult:
     ----------
     status : str
         ``success`` (IPOPT converged and the optimum passes the exact verification),
-        ``infeasible`` (the chosen optimum fails it), ``not_converged`` (IPOPT did not converge
+        ``infeasible`` (the chosen optimum fails it, or IPOPT proved every start locally
+        infeasible and no point passes), ``not_converged`` (IPOPT did not converge
         from any start; the best verified-feasible iterate, if any, is reported).
     best : Candidate
     candidates : tuple of Candidate
@@ -242,7 +243,11 @@ def _choose(candidates: list[Candidate]) -> tuple[str, Candidate]:
         return "infeasible", min(converged, key=lambda c: c.solution.objective)
     feasible = [c for c in candidates if c.verification.feasible]
     pool = feasible or candidates
-    return "not_converged", min(pool, key=lambda c: c.solution.objective)
+    best = min(pool, key=lambda c: c.solution.objective)
+    if not feasible and all(c.solution.status == "Infeasible_Problem_Detected"
+                            for c in candidates):
+        return "infeasible", best
+    return "not_converged", best
 
 
 def optimize(road: RoadParameters, request: OptimizeRequest) -> OptimizeResult:
