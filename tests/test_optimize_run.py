@@ -77,3 +77,20 @@ def test_thesis_final_acceptance(capsys):
         assert doc["total_length_m"] <= 92.0
     for key in ("objective", "lengths_m", "c_cl", "c_int", "k_cl", "k_int"):
         assert key in doc
+
+
+def test_min_max_acceleration_at_given_length_with_joint_limit():
+    """Objective "max_acceleration": the total length is held, the internal-displacement limit
+    (active here: without it the damping goes to 0 and Delta reaches 75 mm) holds exactly in
+    the independent verification."""
+    road, request = _request(speeds_kmh=[80, 120], starts=[], objective="max_acceleration",
+                             total_length_m=24.5, max_internal_displacement_m=0.01)
+    result = optimize(road, request)
+    doc = result.as_json()
+    assert doc["status"] == "success"
+    assert doc["total_length_m"] == pytest.approx(24.5, abs=1e-6)
+    deltas = [v["max_joint_internal_displacement_m"] for v in doc["verified"].values()]
+    assert max(deltas) <= 0.01
+    assert max(deltas) > 0.009       # the limit is what stops the damping from vanishing
+    acc = max(v["max_abs_acc_m_s2"] / v["a_limit_m_s2"] for v in doc["verified"].values())
+    assert acc == pytest.approx(doc["objective"], rel=0.02)

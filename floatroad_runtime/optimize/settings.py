@@ -73,6 +73,10 @@ class IpoptSettings:
         Absolute constraint violation tolerance on the normalized constraints.
     max_iter : int
         Iteration limit per start.
+    acceptable_tol, acceptable_iter : float, int
+        IPOPT stops with "Solved_To_Acceptable_Level" after ``acceptable_iter`` consecutive
+        iterates within ``acceptable_tol`` (L-BFGS converges slowly on min-max objectives);
+        every optimum is verified independently anyway.
     hessian_approximation : str
         "limited-memory" (L-BFGS; the exact Hessian through the time recursion is costly).
     print_level : int
@@ -84,6 +88,8 @@ class IpoptSettings:
     tol: float = 1e-6
     constr_viol_tol: float = 1e-6
     max_iter: int = 150
+    acceptable_tol: float = 1e-4
+    acceptable_iter: int = 15
     hessian_approximation: str = "limited-memory"
     print_level: int = 0
     extra: dict[str, Any] = field(default_factory=dict)
@@ -91,7 +97,8 @@ class IpoptSettings:
     def options(self) -> dict[str, Any]:
         """The ``nlpsol`` options dictionary."""
         opts = {f"ipopt.{k}": getattr(self, k) for k in
-                ("tol", "constr_viol_tol", "max_iter", "hessian_approximation", "print_level")}
+                ("tol", "constr_viol_tol", "max_iter", "acceptable_tol", "acceptable_iter",
+                 "hessian_approximation", "print_level")}
         opts.update({f"ipopt.{k}": v for k, v in self.extra.items()})
         opts["print_time"] = False
         opts["ipopt.sb"] = "yes"
