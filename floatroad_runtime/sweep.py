@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 import xarray as xr
+from tqdm import tqdm
 
 from floatroad_runtime.sweep_cases import OUTPUTS, comfort_case
 from floatroad_runtime.sweep_spec import SweepSpec
@@ -87,8 +88,6 @@ def run_sweep(spec: SweepSpec, path: str | Path, case_function: CaseFunction = c
     done = ds["done"].values.ravel()
     pending = [spec.case(i) for i in range(spec.n_cases) if not done[i]]
     log.info("%d cases, %d to compute", spec.n_cases, len(pending))
-    from tqdm import tqdm
-
     bar = tqdm(total=spec.n_cases, initial=spec.n_cases - len(pending), disable=not progress,
                desc="sweep", unit="case")
     try:

@@ -33,6 +33,8 @@ class Crossing:
         centres of the intermediate pontoons; ``ends``: the whole deck).
     max_abs_acc_whole_deck_m_s2, max_abs_acc_heave_m_s2 : float
         Both measures, whichever the criterion.
+    whole_deck_acc_x_m, whole_deck_acc_t_s : float
+        Where and when the whole-deck maximum occurs.
     max_abs_gradient_deg : float
         max over time and pontoons of |theta_i|.
     gradient_pontoon : int
@@ -47,8 +49,8 @@ class Crossing:
     max_abs_acc_m_s2: float
     max_abs_acc_whole_deck_m_s2: float
     max_abs_acc_heave_m_s2: float
-    acc_x_m: float
-    acc_t_s: float
+    whole_deck_acc_x_m: float
+    whole_deck_acc_t_s: float
     max_abs_gradient_deg: float
     gradient_pontoon: int
     max_joint_force_N: float
@@ -86,7 +88,7 @@ def crossing(road: RoadParameters | Model, vehicle: Vehicle, speed_kmh: float,
         max_abs_acc_m_s2=s["max_abs_acc_m_s2"] if whole else s["max_abs_acc_thesis_m_s2"],
         max_abs_acc_whole_deck_m_s2=s["max_abs_acc_m_s2"],
         max_abs_acc_heave_m_s2=s["max_abs_acc_thesis_m_s2"],
-        acc_x_m=s["max_abs_acc_x_m"], acc_t_s=s["max_abs_acc_t_s"],
+        whole_deck_acc_x_m=s["max_abs_acc_x_m"], whole_deck_acc_t_s=s["max_abs_acc_t_s"],
         max_abs_gradient_deg=s["max_abs_gradient_deg"],
         gradient_pontoon=int(s["max_abs_gradient_pontoon"]),
         max_joint_force_N=s["max_joint_force_N"],
