@@ -71,3 +71,19 @@ def test_resume_refuses_a_different_sweep(spec, tmp_path):
                                           "speeds_kmh": [80, 120]}))
     with pytest.raises(InputError, match="same sweep"):
         run_sweep(other, path, cheap_case, OUTPUTS, workers=1, resume=True, progress=False)
+
+
+def test_platoon_spacing_sweep_runs_the_default_case_function(tmp_path):
+    """scenario = "platoon": spacing_m is a dimension; three cars at 6 m and 20 m on a 24.5 m
+    road open the joints further than one car does (several cars on the road at once)."""
+    spec = parse_sweep(small_data(sweep={"scenario": "platoon", "n_vehicles": 3,
+                                         "parameters": {"spacing_m": [6.0, 20.0]},
+                                         "speeds_kmh": [80], "tail_s": 0.5}))
+    ds = run_sweep(spec, tmp_path / "p.nc", workers=1, progress=False)
+    assert ds["max_abs_acc_m_s2"].dims == ("spacing_m", "speed_kmh")
+    single = run_sweep(parse_sweep(small_data(sweep={"parameters": {"c": [4e5]},
+                                                     "speeds_kmh": [80], "tail_s": 0.5})),
+                       tmp_path / "s.nc", workers=1, progress=False)
+    assert int(ds["done"].sum()) == 2
+    one = float(single["max_joint_internal_displacement_m"].max())
+    assert (ds["max_joint_internal_displacement_m"].values > one).all()
