@@ -15,7 +15,8 @@ import sys
 from floatroad_runtime.errors import InputError
 
 #: Subcommand modules, in the order ``--help`` lists them.
-SUBCOMMANDS = ("run", "presets", "eig", "resonance", "fda", "hydro", "derive")
+SUBCOMMANDS = ("run", "presets", "eig", "resonance", "fda", "sweep", "optimize", "hydro",
+               "derive")
 
 
 def build_parser() -> argparse.ArgumentParser:
