@@ -93,6 +93,10 @@ class _Bands:
 
     @classmethod
     def of(cls, model: Model) -> _Bands:
+        if model.radiation is not None:
+            raise InputError("hydro", "frequency-dependent radiation",
+                             "constant coefficients for the banded frequency response; use "
+                             "floatroad_runtime.cummins.receptance for the Cummins model")
         return cls(model.banded(model.M), model.banded(model.C), model.banded(model.K))
 
     def stiffness(self, omega: float | np.ndarray) -> np.ndarray:

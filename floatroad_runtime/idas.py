@@ -16,6 +16,7 @@ from functools import lru_cache
 
 import casadi as ca
 import numpy as np
+import scipy.sparse as sps
 
 from floatroad_runtime.loads import LoadEvaluator
 from floatroad_runtime.model import Model
@@ -24,21 +25,37 @@ from floatroad_runtime.model import Model
 class _Integrators:
     def __init__(self, model: Model, reltol: float, abstol: float, options: dict) -> None:
         n = model.n_dofs
+        nx = model.n_radiation_states
+        M_inf = model.mass_with_radiation()
+        C_all = model.damping_with_radiation()
         M, C, K = (ca.DM(ca.Sparsity.triplet(n, n, m.tocoo().row.tolist(),
                                              m.tocoo().col.tolist()), m.tocoo().data.tolist())
-                   for m in (model.M, model.C, model.K))
+                   for m in (sps.csr_matrix(M_inf), sps.csr_matrix(C_all), model.K))
         y, v, a = ca.SX.sym("y", n), ca.SX.sym("v", n), ca.SX.sym("a", n)
+        xr = ca.SX.sym("x_r", nx)
         tau, T = ca.SX.sym("tau"), ca.SX.sym("T")
         F0, F1 = ca.SX.sym("F0", n), ca.SX.sym("F1", n)
-        self.dae = {"x": ca.vertcat(y, v, tau), "z": a, "p": ca.vertcat(F0, F1, T),
-                    "ode": T * ca.vertcat(v, a, 1),
-                    "alg": ca.mtimes(M, a) + ca.mtimes(C, v) + ca.mtimes(K, y) - F0 - tau * F1}
+        alg = ca.mtimes(M, a) + ca.mtimes(C, v) + ca.mtimes(K, y) - F0 - tau * F1
+        ode = [v, a]
+        rad = model.radiation
+        if rad is not None:  # Cummins memory states: x_r' = A_r x_r + B_r v, force C_r x_r
+            alg += ca.mtimes(ca.DM(np.asarray(rad.c_r)), xr)
+            ode.append(ca.mtimes(ca.DM(np.asarray(rad.a_r)), xr)
+                       + ca.mtimes(ca.DM(np.asarray(rad.b_r)), v))
+        self.dae = {"x": ca.vertcat(y, v, xr, tau), "z": a, "p": ca.vertcat(F0, F1, T),
+                    "ode": T * ca.vertcat(*ode, 1), "alg": alg}
         # z0 = M^-1 (F - C v - K y) is passed consistent; IDAS' own initial-condition solve
         # (calc_ic) then converges at once and also sets the state derivatives
         self.opts = {"reltol": reltol, "abstol": abstol, "calc_ic": True, **options}
-        self.n = n
-        self.C, self.K, self.m_diag = model.C, model.K, model.M.diagonal()
+        self.n, self.nx = n, nx
+        self.model = model
         self.get = lru_cache(maxsize=None)(self._build)
+
+    def consistent_acceleration(self, x: np.ndarray, force: np.ndarray) -> np.ndarray:
+        from floatroad_runtime.simulate import _accelerations
+        n = self.n
+        return _accelerations(self.model, force[None, :], x[None, :n], x[None, n:2 * n],
+                              x[None, 2 * n:])[0]
 
     def _build(self, m: int) -> ca.Function:
         return ca.integrator(f"road_{m}", "idas", self.dae, 0.0, np.arange(1.0, m + 1.0),
@@ -52,9 +69,10 @@ def integrate_idas(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np
     n = ints.n
     dt = t[1] - t[0]
     bounds = np.concatenate(([t[0]], events, [t[-1]]))
-    X = np.zeros((t.size, 2 * n))
-    EX = np.zeros((events.size, 2 * n))
-    x = np.zeros(2 * n)
+    ns = 2 * n + ints.nx
+    X = np.zeros((t.size, ns))
+    EX = np.zeros((events.size, ns))
+    x = np.zeros(ns)
     z = np.zeros(n)
     calls = 0
 
@@ -90,16 +108,13 @@ def integrate_idas(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np
             x = xs[-1]
         if k < events.size:
             EX[k] = x
-    return X[:, :n], X[:, n:], EX[:, :n], EX[:, n:], {"integrator_calls": calls,
-                                                      "integrators_built": ints.get.cache_info()
-                                                      .currsize}
+    return X, EX, {"integrator_calls": calls, "integrators_built": ints.get.cache_info().currsize}
 
 
 def _advance_from(ints, x, z, tau, T, m, f0, slope, n):
     """Integrate m scaled steps of length T from time-in-interval tau; states after each."""
-    y, v = x[:n], x[n:]
-    z = (f0 + tau * slope - ints.C @ v - ints.K @ y) / ints.m_diag    # consistent a
+    z = ints.consistent_acceleration(x, f0 + tau * slope)
     res = ints.get(m)(x0=np.concatenate([x, [tau]]), z0=z,
                       p=np.concatenate([f0, slope, [T]]))
     xf = np.array(res["xf"])
-    return xf[: 2 * n].T, np.array(res["zf"])[:, -1]
+    return xf[:-1].T, np.array(res["zf"])[:, -1]

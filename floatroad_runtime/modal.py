@@ -76,12 +76,22 @@ class Mode:
 
 
 def state_matrix(model: Model) -> np.ndarray:
-    """A = [[0, I], [-M^-1 K, -M^-1 C]] (eq 6.3)."""
-    M, C, K = model.dense()
+    """A = [[0, I], [-M^-1 K, -M^-1 C]] (eq 6.3); with frequency-dependent radiation (Cummins)
+    the state is [y, y', x_r] and, with M_inf = M + A_inf,
+    A = [[0, I, 0], [-M_inf^-1 K, -M_inf^-1 (C + D_r), -M_inf^-1 C_r], [0, B_r, A_r]]."""
+    M, K = model.mass_with_radiation(), model.K.toarray()
+    C = model.damping_with_radiation()
     n = M.shape[0]
     lu = sl.lu_factor(M)
-    return np.block([[np.zeros((n, n)), np.eye(n)],
-                     [-sl.lu_solve(lu, K), -sl.lu_solve(lu, C)]])
+    top = [np.zeros((n, n)), np.eye(n)]
+    mid = [-sl.lu_solve(lu, K), -sl.lu_solve(lu, C)]
+    rad = model.radiation
+    if rad is None:
+        return np.block([top, mid])
+    nx = model.n_radiation_states
+    return np.block([top + [np.zeros((n, nx))],
+                     mid + [-sl.lu_solve(lu, np.asarray(rad.c_r))],
+                     [np.zeros((nx, n)), np.asarray(rad.b_r), np.asarray(rad.a_r)]])
 
 
 def modes(model: Model) -> list[Mode]:

@@ -126,8 +126,27 @@ class Model:
         return self._assemble("stiffness")
 
     def dense(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """M, C, K as dense arrays (small N)."""
+        """M, C, K as dense arrays (small N), without frequency-dependent radiation."""
         return self.M.toarray(), self.C.toarray(), self.K.toarray()
+
+    @property
+    def radiation(self):
+        """The Cummins radiation model of the road, or None (see RoadParameters.radiation)."""
+        return self.road.radiation
+
+    @property
+    def n_radiation_states(self) -> int:
+        return 0 if self.radiation is None else int(np.shape(self.radiation.a_r)[0])
+
+    def mass_with_radiation(self) -> np.ndarray:
+        """M + A_inf (dense): the mass matrix of the Cummins equation."""
+        M = self.M.toarray()
+        return M if self.radiation is None else M + np.asarray(self.radiation.a_inf)
+
+    def damping_with_radiation(self) -> np.ndarray:
+        """C + D_r (dense)."""
+        C = self.C.toarray()
+        return C if self.radiation is None else C + np.asarray(self.radiation.d_r)
 
     # -- loads and deck kinematics ------------------------------------------------------------
     def locate(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

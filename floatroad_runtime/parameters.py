@@ -51,6 +51,11 @@ class RoadParameters:
     hydro : HydroCoefficients
     name : str
         Label for reports (the preset or file name).
+    radiation : object or None
+        Frequency-dependent radiation (Cummins equation) in the model's DOFs: an object with
+        ``a_inf`` (n, n) infinite-frequency added mass and a state-space memory model ``a_r``,
+        ``b_r``, ``c_r``, ``d_r`` (x_r' = A_r x_r + B_r y', force C_r x_r + D_r y'), e.g.
+        ``floatroad_runtime.hydro.bem.RadiationStateSpace``. ``hydro`` then holds buoyancy only.
     """
 
     lengths: np.ndarray
@@ -63,6 +68,7 @@ class RoadParameters:
     hydro: HydroCoefficients
     name: str = ""
     description: str = field(default="", compare=False)
+    radiation: object | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
         lengths = np.asarray(self.lengths, dtype=float)
@@ -87,6 +93,12 @@ class RoadParameters:
                                  "a non-negative number (joint elements are passive)")
             joints[key] = arr
         object.__setattr__(self, "joints", joints)
+        if self.radiation is not None:
+            n = 2 * lengths.size - 2
+            for name, shape in (("a_inf", (n, n)), ("d_r", (n, n))):
+                if np.shape(getattr(self.radiation, name)) != shape:
+                    raise InputError(f"radiation.{name}", np.shape(getattr(self.radiation, name)),
+                                     f"shape {shape} (model DOFs)")
         if self.hydro.n_pontoons != lengths.size:
             raise InputError("hydro", self.hydro.n_pontoons,
                              f"one coefficient per pontoon ({lengths.size})")

@@ -111,17 +111,23 @@ def _snap(events: np.ndarray, t: np.ndarray) -> np.ndarray:
     return np.unique(events[(events > 0) & (events < t[-1])])
 
 
-def _accelerations(model: Model, F: np.ndarray, y: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """a = M^-1 (F - C v - K y) for rows of F, y, v (eq 9.11)."""
+def _accelerations(model: Model, F: np.ndarray, y: np.ndarray, v: np.ndarray,
+                   xr: np.ndarray | None = None) -> np.ndarray:
+    """a = M^-1 (F - C v - K y) for rows of F, y, v (eq 9.11); with radiation
+    a = M_inf^-1 (F - (C + D_r) v - K y - C_r x_r)."""
     rhs = F - (model.C @ v.T).T - (model.K @ y.T).T
-    # M is diagonal for every schematization (no inertia coupling, III.68)
-    return rhs / model.M.diagonal()
+    rad = model.radiation
+    if rad is None:
+        # M is diagonal for every schematization (no inertia coupling, III.68)
+        return rhs / model.M.diagonal()
+    rhs = rhs - v @ np.asarray(rad.d_r).T - xr @ np.asarray(rad.c_r).T
+    return np.linalg.solve(model.mass_with_radiation(), rhs.T).T
 
 
-def _event_accelerations(model, loads, event_t, ey, ev):
+def _event_accelerations(model, loads, event_t, ey, ev, ex_r=None):
     eps = 1e-9 * max(1.0, float(np.max(np.abs(event_t)))) if event_t.size else 0.0
-    a_minus = _accelerations(model, loads(event_t - eps), ey, ev)
-    a_plus = _accelerations(model, loads(event_t + eps), ey, ev)
+    a_minus = _accelerations(model, loads(event_t - eps), ey, ev, ex_r)
+    a_plus = _accelerations(model, loads(event_t + eps), ey, ev, ex_r)
     return a_minus, a_plus
 
 
@@ -158,18 +164,26 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
     # load at the grid points; right-hand limits where a grid point coincides with an event
     t_load = np.where(np.isin(t, events), t + 1e-9 * max(1.0, t[-1]), t)
     S = loads.weights(t_load)
-    if method == "exact":
-        y, v, ey, ev, stats = _exact(model, loads, t, events, S)
-    elif method == "scipy":
-        y, v, ey, ev, stats = _scipy(model, loads, t, events, settings or ScipySettings())
-    elif method == "newmark":
+    if model.radiation is not None and method == "newmark":
+        raise InputError("method", method, "exact, idas or scipy with frequency-dependent "
+                         "radiation")
+    n = model.n_dofs
+    xr = ex_r = None
+    if method == "newmark":
         from floatroad_runtime.newmark import integrate_newmark
         y, v, ey, ev, stats = integrate_newmark(model, loads, t, events)
     else:
-        from floatroad_runtime.idas import integrate_idas
-        y, v, ey, ev, stats = integrate_idas(model, loads, t, events, settings or IdasSettings())
-    a = _accelerations(model, S @ loads.basis, y, v)
-    am, ap = _event_accelerations(model, loads, events, ey, ev)
+        if method == "exact":
+            X, EX, stats = _exact(model, loads, t, events, S)
+        elif method == "scipy":
+            X, EX, stats = _scipy(model, loads, t, events, settings or ScipySettings())
+        else:
+            from floatroad_runtime.idas import integrate_idas
+            X, EX, stats = integrate_idas(model, loads, t, events, settings or IdasSettings())
+        y, v, xr = X[:, :n], X[:, n:2 * n], X[:, 2 * n:]
+        ey, ev, ex_r = EX[:, :n], EX[:, n:2 * n], EX[:, 2 * n:]
+    a = _accelerations(model, S @ loads.basis, y, v, xr)
+    am, ap = _event_accelerations(model, loads, events, ey, ev, ex_r)
     return SimulationResult(model, traffic, method, t, y, v, a, events, ey, ev, am, ap,
                             thesis_literal, stats)
 
@@ -199,7 +213,7 @@ def modal_basis(model: Model) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
     if np.linalg.norm(V, 1) * np.linalg.norm(V_inv, 1) > 1e10:
         raise InputError("method", "exact", "a diagonalizable model; this one has a defective "
                          "state matrix (e.g. a rigid-body mode without foundation): use scipy")
-    W_full = V_inv[:, n:] @ np.linalg.inv(model.M.toarray())
+    W_full = V_inv[:, n:2 * n] @ np.linalg.inv(model.mass_with_radiation())
     tol = 1e-9 * np.max(np.abs(lam))
     keep = lam.imag >= -tol
     # drop the second member of (numerically) real pairs only if it is a conjugate duplicate
@@ -213,7 +227,6 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     its load is linear between the grid values. Steps touching an event are split at the events
     and each piece is integrated on its own; all pieces are carried to the step end."""
     lam, V, W, weight = modal_basis(model)
-    n = model.n_dofs
     dt = t[1] - t[0]
     p1, p2 = _phi(lam * dt, dt)
     pole = np.exp(lam * dt)
@@ -252,7 +265,7 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     Vw = V * weight
     X = Z.real @ Vw.real.T - Z[:, cplx].imag @ Vw[:, cplx].imag.T
     # states at the events: from the preceding grid point through the pieces up to the event
-    EX = np.zeros((events.size, 2 * n))
+    EX = np.zeros((events.size, V.shape[0]))
     if events.size:
         k = np.clip(ev_step, 0, t.size - 2)
         ez = Z[k] * np.exp(lam[None, :] * (events - t[k])[:, None])
@@ -262,7 +275,7 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
                         ).sum(0)
         EX = ez.real @ Vw.real.T - ez[:, cplx].imag @ Vw[:, cplx].imag.T
     stats = {"modes": int(lam.size), "split_steps": int(dirty.size)}
-    return X[:, :n], X[:, n:], EX[:, :n], EX[:, n:], stats
+    return X, EX, stats
 
 
 # -- scipy reference ---------------------------------------------------------------------------
@@ -273,11 +286,12 @@ def _scipy(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         raise InputError("scipy.method", settings.method, "Radau or BDF")
     A = state_matrix(model)
     n = model.n_dofs
-    Minv = np.linalg.inv(model.M.toarray())
+    Minv = np.linalg.inv(model.mass_with_radiation())
+    nx = model.n_radiation_states
     bounds = np.concatenate(([t[0]], events, [t[-1]]))
-    x = np.zeros(2 * n)
-    X = np.zeros((t.size, 2 * n))
-    EX = np.zeros((events.size, 2 * n))
+    x = np.zeros(A.shape[0])
+    X = np.zeros((t.size, A.shape[0]))
+    EX = np.zeros((events.size, A.shape[0]))
     nfev = 0
     for k in range(bounds.size - 1):
         a, b = bounds[k], bounds[k + 1]
@@ -288,7 +302,7 @@ def _scipy(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
 
         def rhs(time, state, f0=f0, slope=slope, a=a):
             force = f0 + slope * (time - a)
-            return A @ state + np.concatenate([np.zeros(n), Minv @ force])
+            return A @ state + np.concatenate([np.zeros(n), Minv @ force, np.zeros(nx)])
 
         inside = (t >= a) & (t <= b) if k == bounds.size - 2 else (t >= a) & (t < b)
         sol = solve_ivp(rhs, (a, b), x, method=settings.method, t_eval=t[inside],
@@ -301,7 +315,7 @@ def _scipy(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         if k < events.size:
             EX[k] = x
     stats = {"nfev": nfev, "intervals": int(bounds.size - 1)}
-    return X[:, :n], X[:, n:], EX[:, :n], EX[:, n:], stats
+    return X, EX, stats
 
 
 def _finish(rhs, a, b, x, settings, A):
