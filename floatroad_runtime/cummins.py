@@ -39,4 +39,5 @@ def dynamic_stiffness(model: Model, s: complex) -> np.ndarray:
 
 def receptance(model: Model, omegas: np.ndarray) -> np.ndarray:
     """H(omega) = S(i omega)^-1, shape (n_omega, n, n) (dense: the BEM coupling is dense)."""
-    return np.array([np.linalg.inv(dynamic_stiffness(model, 1j * w)) for w in np.atleast_1d(omegas)])
+    return np.array([np.linalg.inv(dynamic_stiffness(model, 1j * w))
+                     for w in np.atleast_1d(omegas)])
