@@ -37,9 +37,11 @@ OPTIMIZE_KEYS = ("lengths", "variables", "length_bounds_m", "c_bounds_Ns_m", "k_
                  "speeds_kmh", "objective", "total_length_m", "max_joint_force_N",
                  "max_internal_displacement_m", "starts", "transcription", "ipopt",
                  "verification")
-START_KEYS = ("lengths_m", "c_Ns_m", "k_N_m")
-#: further starts besides the configuration's own design (a shorter and a longer road)
-DEFAULT_STARTS = ({"lengths_m": 4.0, "c_Ns_m": 8e5}, {"lengths_m": 5.5, "c_Ns_m": 2e5})
+START_KEYS = ("lengths_m", "end_lengths_m", "c_Ns_m", "k_N_m")
+#: further starts besides the configuration's own design: a longer, stiffly damped road, and
+#: short pontoons with long end pontoons and light damping (a different basin, docs/optimize.md)
+DEFAULT_STARTS = ({"lengths_m": 5.5, "c_Ns_m": 2e5},
+                  {"lengths_m": 3.6, "end_lengths_m": 5.0, "c_Ns_m": 1e3})
 
 
 @dataclass(frozen=True)
@@ -54,7 +56,8 @@ class OptimizeRequest:
     total_length_m : float or None
     limits : Limits
     starts : tuple of dict
-        Extra starts: ``lengths_m`` (all length variables), ``c_Ns_m``, ``k_N_m``.
+        Extra starts: ``lengths_m`` (all length variables: a number, or one per group),
+        ``end_lengths_m`` (the groups holding pontoon 1 or N), ``c_Ns_m``, ``k_N_m``.
     transcription, ipopt, verification : settings dataclasses
     axles : Axles
     """
@@ -124,7 +127,11 @@ def parse_optimize(table: Mapping[str, Any] | None, road: RoadParameters) -> Opt
             if key not in START_KEYS:
                 raise InputError(f"optimize.starts[{i}].{key}", s[key],
                                  f"unknown key; allowed keys: {', '.join(START_KEYS)}")
-            _positive(s[key], f"optimize.starts[{i}].{key}")
+            values = s[key] if key == "lengths_m" and isinstance(s[key], list) else [s[key]]
+            for v in values:
+                _positive(v, f"optimize.starts[{i}].{key}")
+    for s in starts:
+        start_vector(space, s)
     return OptimizeRequest(
         space=space, speeds_kmh=speeds, objective=objective, total_length_m=total,
         limits=limits, starts=tuple(dict(s) for s in starts),
@@ -140,7 +147,16 @@ def start_vector(space: DesignSpace, start: Mapping[str, float]) -> np.ndarray:
     p = space.initial()
     n_l = len(space.groups)
     if "lengths_m" in start:
-        p[:n_l] = float(start["lengths_m"])
+        lengths = np.asarray(start["lengths_m"], dtype=float)
+        if lengths.ndim == 1 and lengths.size != n_l:
+            raise InputError("optimize.starts.lengths_m", start["lengths_m"],
+                             f"a number or one length per group ({n_l})")
+        p[:n_l] = lengths
+    if "end_lengths_m" in start:
+        n = space.base.n_pontoons
+        for k, g in enumerate(space.groups):
+            if 0 in g or n - 1 in g:
+                p[k] = float(start["end_lengths_m"])
     for k, name in enumerate(space.joints, start=n_l):
         key = {"c": "c_Ns_m", "k": "k_N_m"}[name[0]]
         if key in start:
