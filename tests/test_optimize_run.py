@@ -94,3 +94,28 @@ def test_min_max_acceleration_at_given_length_with_joint_limit():
     assert max(deltas) > 0.009       # the limit is what stops the damping from vanishing
     acc = max(v["max_abs_acc_m_s2"] / v["a_limit_m_s2"] for v in doc["verified"].values())
     assert acc == pytest.approx(doc["objective"], rel=0.02)
+
+
+def test_cli_text_report_prints_optimum_beside_baseline(tmp_path, capsys):
+    cfg = tmp_path / "small.toml"
+    cfg.write_text("""
+[road]
+lengths = [4.5, 5.5, 4.5, 5.5, 4.5]
+width = 5.4
+height = 1.6
+density = 102.5
+[joints]
+k = 4e3
+c = 4e5
+[hydro]
+set = "thesis"
+[optimize]
+speeds_kmh = [80, 120]
+starts = []
+""")
+    assert main(["optimize", str(cfg)]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("status: success")
+    assert "optimum: total length 17.5000 m" in out
+    assert "baseline: total length 24.5000 m" in out
+    assert out.count(" pass") >= 4
