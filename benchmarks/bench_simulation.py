@@ -57,6 +57,7 @@ def main(argv=None):
     radau3 = {"method": "scipy", "settings": ScipySettings("Radau", rtol=1e-3, atol=1e-6)}
     methods = {
         "scipy Radau rtol 1e-3": radau3,
+        "newmark": {"method": "newmark"},
         "idas rtol 1e-8": {"method": "idas", "settings": IdasSettings(reltol=1e-8, abstol=1e-10)},
     }
     print("| case | method | median time | speed-up vs Radau 1e-3 | max rel. error of a vs exact |")
@@ -73,9 +74,9 @@ def main(argv=None):
         data = preset_data("thesis-reference")
         data["road"]["n_pontoons"] = 1000
         big = Model(parse_config(data).road)
-        t_big, res = _time(lambda: simulate(big, single, dt=1e-3, method="exact"), 1)
-        print(f"| N=1000 (3.5 km), 1 car 120 km/h, 1 ms | exact | {t_big:.1f} s | - | - |")
-        del res
+        t_big, res = _time(lambda: simulate(big, single, dt=1e-3, method="newmark"), 1)
+        print(f"| N=1000 (3.5 km), 1 car 120 km/h, 1 ms, {res.t.size} steps | newmark (sparse LU)"
+              f" | {t_big:.1f} s | - | - |")
 
 
 if __name__ == "__main__":
