@@ -233,11 +233,16 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     # U_k = (phi1 W) F_k + (phi2 W) (F_k+1 - F_k)/dt
     B0 = W.T * (p1 - p2 / dt)
     B1 = W.T * (p2 / dt)
-    # F_k = S_k E: project the per-pontoon basis once, then sparse x dense in real arithmetic
+    # F_k = S_k E: project the per-pontoon basis once, then one sparse x dense product; real
+    # (overdamped) modes stay in real arithmetic
+    real = lam.imag == 0
     E = loads.basis
-    G0, G1 = E @ B0, E @ B1
-    S0, S1 = S[:-1], S[1:]
-    U = (S0 @ G0.real + S1 @ G1.real) + 1j * (S0 @ G0.imag + S1 @ G1.imag)
+    G = np.vstack([E @ B0, E @ B1])                        # (4N, modes)
+    SS = sps.hstack([S[:-1], S[1:]]).tocsr()               # (nt-1, 4N)
+    Gr = np.hstack([G[:, real].real, G[:, ~real].real, G[:, ~real].imag])
+    UU = SS @ Gr
+    nr, nc = int(real.sum()), int((~real).sum())
+    Ur, Uc = UU[:, :nr], UU[:, nr:nr + nc] + 1j * UU[:, nr + nc:]
     # steps touching an event
     ev_step = np.searchsorted(t, events, side="right") - 1
     dirty = np.unique(np.concatenate([ev_step, ev_step - (np.isin(events, t))]))
@@ -246,6 +251,7 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     pieces = [(k, a, b) for k, kn in zip(dirty, knots_per_step, strict=True)
               for a, b in zip(kn[:-1], kn[1:], strict=True) if b > a]
     piece_contrib = np.zeros((0, lam.size), dtype=complex)
+    pk = pb = np.zeros(0)
     if pieces:
         pk, pa, pb = (np.array(v) for v in zip(*pieces, strict=True))
         h = pb - pa
@@ -255,25 +261,33 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         F0 = Fq1 - pslope * (h / 4)[:, None]
         q1, q2 = _phi(lam[None, :] * h[:, None], h[:, None])
         piece_contrib = q1 * (F0 @ W.T) + q2 * (pslope @ W.T)
-        U[dirty] = 0.0
-        np.add.at(U, pk, piece_contrib * np.exp(lam[None, :] * (t[pk + 1] - pb)[:, None]))
-    Z = np.zeros((t.size, lam.size), dtype=complex)
-    cplx = np.flatnonzero(lam.imag != 0)
-    for m in range(lam.size):   # real poles (overdamped modes) run in real arithmetic
-        u = U[:, m] if lam[m].imag != 0 else U[:, m].real
-        Z[1:, m] = ss.lfilter([1.0], [1.0, -(pole[m] if lam[m].imag != 0 else pole[m].real)], u)
+        carried = piece_contrib * np.exp(lam[None, :] * (t[pk + 1] - pb)[:, None])
+        Ur[dirty] = 0.0
+        Uc[dirty] = 0.0
+        np.add.at(Ur, pk, carried[:, real].real)
+        np.add.at(Uc, pk, carried[:, ~real])
+    # the uniform-grid recurrence z_{k+1} = e^{lam dt} z_k + U_k as a linear filter per mode
+    Zr = np.zeros((t.size, nr))
+    Zc = np.zeros((t.size, nc), dtype=complex)
+    for j, m in enumerate(np.flatnonzero(real)):
+        Zr[1:, j] = ss.lfilter([1.0], [1.0, -pole[m].real], Ur[:, j])
+    for j, m in enumerate(np.flatnonzero(~real)):
+        Zc[1:, j] = ss.lfilter([1.0], [1.0, -pole[m]], Uc[:, j])
     Vw = V * weight
-    X = Z.real @ Vw.real.T - Z[:, cplx].imag @ Vw[:, cplx].imag.T
+    Vr, Vc = Vw[:, real].real, Vw[:, ~real]
+    X = Zr @ Vr.T + Zc.real @ Vc.real.T - Zc.imag @ Vc.imag.T
     # states at the events: from the preceding grid point through the pieces up to the event
     EX = np.zeros((events.size, V.shape[0]))
     if events.size:
         k = np.clip(ev_step, 0, t.size - 2)
-        ez = Z[k] * np.exp(lam[None, :] * (events - t[k])[:, None])
+        Zk = np.zeros((k.size, lam.size), dtype=complex)
+        Zk[:, real], Zk[:, ~real] = Zr[k], Zc[k]
+        ez = Zk * np.exp(lam[None, :] * (events - t[k])[:, None])
         for e_i, te in enumerate(events):
             sel = np.flatnonzero((pk == k[e_i]) & (pb <= te + 1e-15))
             ez[e_i] += (piece_contrib[sel] * np.exp(lam[None, :] * (te - pb[sel])[:, None])
                         ).sum(0)
-        EX = ez.real @ Vw.real.T - ez[:, cplx].imag @ Vw[:, cplx].imag.T
+        EX = ez.real @ Vw.real.T - ez.imag @ Vw.imag.T
     stats = {"modes": int(lam.size), "split_steps": int(dirty.size)}
     return X, EX, stats
 
