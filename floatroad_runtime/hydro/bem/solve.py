@@ -1,0 +1,158 @@
+"""Radiation (and, for checks, diffraction) solves with Capytaine over a frequency sweep.
+
+Returns the raw coupled matrices in the BEM's DOFs (see :mod:`.kinematics`): ``A[k, i, j]`` is
+the added mass in DOF i due to the acceleration of DOF j at ``omegas[k]`` (kg, kg m, kg m^2),
+``B`` likewise for damping. Capytaine is imported here only, so the rest of floatroad works
+without the ``bem`` extra.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from floatroad_runtime.hydro.bem.cache import BemCache, default_cache_dir
+from floatroad_runtime.hydro.bem.geometry import RoadGeometry
+from floatroad_runtime.hydro.bem.kinematics import bem_dof_names
+from floatroad_runtime.hydro.bem.mesh import MeshSettings, build_body
+
+LOG = logging.getLogger(__name__)
+
+_UNSET = object()
+
+
+@dataclass
+class RadiationSweep:
+    """Coupled radiation coefficients in BEM DOFs.
+
+    Attributes
+    ----------
+    omegas : (K,) ndarray, rad/s
+    added_mass, damping : (K, 2N, 2N) ndarray
+        SI units per DOF pair (kg, kg m, kg m^2 and N s/m, N s, N m s).
+    dof_names : list of str
+    n_solved : int
+        Frequencies actually solved (the others came from the cache).
+    seconds : float
+        Wall time of the sweep.
+    panels : int
+        Hull plus lid panels of the mesh.
+    """
+
+    omegas: np.ndarray
+    added_mass: np.ndarray
+    damping: np.ndarray
+    dof_names: list[str]
+    n_solved: int = 0
+    seconds: float = 0.0
+    panels: int = 0
+    meta: dict = field(default_factory=dict)
+
+
+def _description(geometry: RoadGeometry, settings: MeshSettings, rho: float, g: float) -> dict:
+    import capytaine
+
+    return {"geometry": geometry.key(), "panel_size": settings.panel_size, "lid": settings.lid,
+            "rho": rho, "g": g, "method": "direct", "capytaine": capytaine.__version__}
+
+
+def _matrices(results, dofs: list[str]) -> tuple[np.ndarray, np.ndarray]:
+    """Column j of each matrix is the force on every DOF due to the motion of DOF j."""
+    by_dof = {r.problem.radiating_dof: r for r in results}
+    a = np.array([[by_dof[j].added_mass[i] for j in dofs] for i in dofs], dtype=float)
+    b = np.array([[by_dof[j].radiation_damping[i] for j in dofs] for i in dofs], dtype=float)
+    return a, b
+
+
+def radiation_sweep(geometry: RoadGeometry, omegas, settings: MeshSettings | None = None, *,
+                    rho: float = 1000.0, g: float = 9.81, cache_dir=_UNSET,
+                    progress: bool = True) -> RadiationSweep:
+    """Solve the radiation problems of every pontoon's heave and pitch at each frequency.
+
+    Parameters
+    ----------
+    geometry : RoadGeometry
+    omegas : array_like, rad/s
+        Positive, finite frequencies.
+    settings : MeshSettings, optional
+    rho, g : float
+        Water density (kg/m^3) and gravity (m/s^2).
+    cache_dir : path or None, optional
+        Cache root (default :func:`default_cache_dir`); None disables the cache.
+    progress : bool
+        Show a tqdm bar over frequencies.
+    """
+    import capytaine as cpt
+
+    settings = settings or MeshSettings()
+    omegas = np.atleast_1d(np.asarray(omegas, dtype=float))
+    if np.any(~np.isfinite(omegas)) or np.any(omegas <= 0):
+        raise ValueError("omegas must be positive and finite")
+    cache = BemCache(default_cache_dir() if cache_dir is _UNSET else cache_dir,
+                     _description(geometry, settings, rho, g))
+    names = bem_dof_names(geometry.n_pontoons)
+    n = len(names)
+    a = np.empty((omegas.size, n, n))
+    b = np.empty((omegas.size, n, n))
+    body = None
+    solver = None
+    n_solved = 0
+    t0 = time.perf_counter()
+    for k, omega in enumerate(tqdm(omegas, desc="BEM radiation", unit="omega",
+                                   disable=not progress)):
+        hit = cache.load(omega, "radiation")
+        if hit is not None:
+            a[k], b[k] = hit["added_mass"], hit["damping"]
+            continue
+        if body is None:
+            body = build_body(geometry, settings)
+            solver = cpt.BEMSolver(method="direct")
+        problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=float(omega),
+                                         water_depth=geometry.depth, rho=rho, g=g)
+                    for d in names]
+        with np.errstate(divide="ignore"):  # Capytaine's irregular-frequency estimate, no lid
+            results = solver.solve_all(problems, progress_bar=False)
+        a[k], b[k] = _matrices(results, names)
+        cache.store(omega, "radiation", added_mass=a[k], damping=b[k])
+        n_solved += 1
+    seconds = time.perf_counter() - t0
+    panels = 0
+    if body is not None:
+        panels = body.mesh.nb_faces + (0 if body.lid_mesh is None else body.lid_mesh.nb_faces)
+    LOG.info("BEM sweep: %d frequencies (%d solved) in %.1f s, cache %s", omegas.size, n_solved,
+             seconds, cache.key)
+    return RadiationSweep(omegas, a, b, names, n_solved, seconds, panels,
+                          {"cache_key": cache.key, **cache.description})
+
+
+def excitation_sweep(geometry: RoadGeometry, omegas, headings, settings: MeshSettings | None = None,
+                     *, rho: float = 1000.0, g: float = 9.81) -> np.ndarray:
+    """Wave-excitation forces (Froude-Krylov + diffraction) per unit wave amplitude.
+
+    Returns
+    -------
+    (K, n_headings, 2N) complex ndarray
+        Generalised force on each BEM DOF, N/m or N m/m.
+    """
+    import capytaine as cpt
+    from capytaine.bem.airy_waves import froude_krylov_force
+
+    settings = settings or MeshSettings()
+    body = build_body(geometry, settings)
+    solver = cpt.BEMSolver(method="direct")
+    names = bem_dof_names(geometry.n_pontoons)
+    out = np.empty((len(omegas), len(headings), len(names)), dtype=complex)
+    for k, omega in enumerate(omegas):
+        problems = [cpt.DiffractionProblem(body=body, wave_direction=float(beta),
+                                           omega=float(omega), water_depth=geometry.depth,
+                                           rho=rho, g=g) for beta in headings]
+        with np.errstate(divide="ignore"):
+            results = solver.solve_all(problems, progress_bar=False)
+        for m, result in enumerate(results):
+            froude_krylov = froude_krylov_force(result.problem)
+            out[k, m] = [result.forces[d] + froude_krylov[d] for d in names]
+    return out
