@@ -43,7 +43,8 @@ def synthetic_fit():
     g = _response(a, b, c, omegas)
     a_inf = np.diag([5e3, 6e3, 7e3, 8e3])
     damping, added = g.real, a_inf + g.imag / omegas[:, None, None]
-    model, info = fit_radiation(omegas, added, damping, FitSettings(t_max=15.0, r2_target=0.999))
+    settings = FitSettings(t_max=15.0, r2_target=0.999, tail_power=None)
+    model, info = fit_radiation(omegas, added, damping, settings)
     return model, info, (a, b, c), omegas, damping, added, a_inf
 
 

@@ -46,7 +46,7 @@ class MeshSettings:
 
 
 def _grid(origin, edge_u, edge_v, nu: int, nv: int, normal) -> tuple[np.ndarray, np.ndarray]:
-    """Structured quads on the parallelogram origin + s edge_u + t edge_v, oriented to ``normal``."""
+    """Structured quads on the parallelogram origin + s u + t v, oriented to ``normal``."""
     origin, edge_u, edge_v = (np.asarray(a, dtype=float) for a in (origin, edge_u, edge_v))
     s, t = np.meshgrid(np.linspace(0, 1, nu + 1), np.linspace(0, 1, nv + 1), indexing="ij")
     vertices = origin + s[..., None] * edge_u + t[..., None] * edge_v

@@ -51,6 +51,11 @@ class FitSettings:
         Kernel duration used for the fit (should stay below pi / d_omega of the BEM grid).
     max_order : int
         Largest state dimension tried.
+    tail_power : float or None
+        Exponent of the high-frequency tail of B(omega) used for the kernel beyond the last BEM
+        frequency (None: hard truncation). See :func:`retardation_kernel`.
+    tail_extent : float
+        The tail runs up to ``tail_extent`` times the last BEM frequency.
     passivity_grid : int
         Number of log-spaced frequencies of the passivity check, 1e-3 .. 1e3 rad/s.
     """
@@ -58,7 +63,9 @@ class FitSettings:
     r2_target: float = 0.99
     dt: float = 0.1
     t_max: float = 10.0
-    max_order: int = 200
+    max_order: int = 120
+    tail_power: float | None = 3.0
+    tail_extent: float = 3.0
     passivity_grid: int = 2000
 
 
@@ -129,20 +136,29 @@ def _pchip_with_origin(omegas: np.ndarray, values: np.ndarray) -> PchipInterpola
     return PchipInterpolator(w, v, axis=0)
 
 
-def retardation_kernel(omegas, damping, times, d_omega: float = 0.005) -> np.ndarray:
-    """K(t) from B(omega) on the BEM band [0, omega_max] (truncated above omega_max).
+def retardation_kernel(omegas, damping, times, d_omega: float = 0.005,
+                       tail_power: float | None = None, tail_extent: float = 3.0) -> np.ndarray:
+    """K(t) from B(omega) given on the BEM frequencies.
 
     B is interpolated monotonically (PCHIP) with B(0) = 0 and integrated by the trapezoidal rule
-    on a fine grid of step ``d_omega``.
+    on a fine grid of step ``d_omega``. Above the last BEM frequency omega_max the integral is
+    truncated (``tail_power=None``) or continued up to ``tail_extent * omega_max`` with the
+    power-law tail ``B(omega_max) (omega_max / omega)^tail_power``, which removes most of the
+    Gibbs ripple of a hard truncation.
     """
     omegas = np.asarray(omegas, dtype=float)
-    fine = np.arange(0.0, omegas[-1] + 0.5 * d_omega, d_omega)
-    fine[-1] = omegas[-1]
-    b_fine = _pchip_with_origin(omegas, np.asarray(damping))(fine)
-    weights = np.full(fine.size, d_omega)
-    weights[0] = weights[-1] = 0.5 * d_omega
-    weights[-1] = 0.5 * (fine[-1] - fine[-2])
-    weights[-2] = 0.5 * d_omega + 0.5 * (fine[-1] - fine[-2])
+    top = omegas[-1] * (tail_extent if tail_power is not None else 1.0)
+    n_fine = int(np.ceil(top / d_omega)) + 1
+    fine = np.linspace(0.0, top, n_fine)
+    step = fine[1] - fine[0]
+    inside = fine <= omegas[-1]
+    b_fine = np.empty((fine.size,) + np.shape(damping)[1:])
+    b_fine[inside] = _pchip_with_origin(omegas, np.asarray(damping))(fine[inside])
+    if tail_power is not None:
+        ratio = (omegas[-1] / fine[~inside]) ** tail_power
+        b_fine[~inside] = ratio[:, None, None] * np.asarray(damping)[-1]
+    weights = np.full(fine.size, step)
+    weights[0] = weights[-1] = 0.5 * step
     cos = np.cos(np.outer(np.asarray(times, dtype=float), fine)) * weights
     return (2.0 / np.pi) * np.einsum("tw,wij->tij", cos, b_fine)
 
@@ -201,6 +217,12 @@ def _kernel_of(a_c, b_c, c_c, n_samples: int, dt: float) -> np.ndarray:
         out.append(c_c @ phi)
         phi = step @ phi
     return np.array(out)
+
+
+def _scores(a, b, c, d, kernel, damping, omegas, dt) -> tuple[float, float]:
+    """R^2 of the fitted kernel and of the fitted B(omega)."""
+    r2 = r_squared(kernel, _kernel_of(a, b, c, kernel.shape[0], dt))
+    return r2, r_squared(damping, _freq_resp(a, b, c, d, omegas).real)
 
 
 def r_squared(reference: np.ndarray, fitted: np.ndarray) -> float:
@@ -273,7 +295,8 @@ def fit_radiation(omegas, added_mass, damping, settings: FitSettings | None = No
     added_mass = 0.5 * (np.asarray(added_mass) + np.swapaxes(added_mass, 1, 2))
     n_samples = int(round(settings.t_max / settings.dt)) + 1
     times = settings.dt * np.arange(n_samples)
-    kernel = retardation_kernel(omegas, damping, times)
+    kernel = retardation_kernel(omegas, damping, times, tail_power=settings.tail_power,
+                                tail_extent=settings.tail_extent)
     n = kernel.shape[1]
     rows = (n_samples - 1) // 2
     svd = _hankel_svd(kernel, rows)
@@ -289,13 +312,15 @@ def fit_radiation(omegas, added_mass, damping, settings: FitSettings | None = No
         b_c = b_d
         c_c = _refit_c(a_c, b_c, kernel, settings.dt)
         d_c = np.zeros((n, n))
-        margin, _, _ = passivity_margin(a_c, b_c, c_c, d_c, check)
-        fixed = margin < 0.0
-        if fixed:
-            c_c = enforce_passivity(a_c, b_c, c_c, d_c, check, scale)
+        margin, fixed = -np.inf, False
+        r2, r2_b = _scores(a_c, b_c, c_c, d_c, kernel, damping, omegas, settings.dt)
+        if min(r2, r2_b) >= settings.r2_target:   # passivity work only for candidate orders
             margin, _, _ = passivity_margin(a_c, b_c, c_c, d_c, check)
-        r2 = r_squared(kernel, _kernel_of(a_c, b_c, c_c, n_samples, settings.dt))
-        r2_b = r_squared(damping, _freq_resp(a_c, b_c, c_c, d_c, omegas).real)
+            fixed = margin < 0.0
+            if fixed:
+                c_c = enforce_passivity(a_c, b_c, c_c, d_c, check, scale)
+                margin, _, _ = passivity_margin(a_c, b_c, c_c, d_c, check)
+                r2, r2_b = _scores(a_c, b_c, c_c, d_c, kernel, damping, omegas, settings.dt)
         tried[order] = (r2, r2_b)
         LOG.info("radiation fit: order %d, R^2 kernel %.5f, B(omega) %.5f, passivity margin %.3g",
                  order, r2, r2_b, margin)
@@ -305,6 +330,12 @@ def fit_radiation(omegas, added_mass, damping, settings: FitSettings | None = No
         order += max(1, n // 4) if order >= n else 2
     if best is None:
         raise ValueError("no kernel samples to fit")
+    if not np.isfinite(best[5]):   # no order met the target: still check and enforce passivity
+        a_c, b_c, c_c, d_c = best[:4]
+        c_c = enforce_passivity(a_c, b_c, c_c, d_c, check, scale)
+        margin, _, _ = passivity_margin(a_c, b_c, c_c, d_c, check)
+        r2, _ = _scores(a_c, b_c, c_c, d_c, kernel, damping, omegas, settings.dt)
+        best = (a_c, b_c, c_c, d_c, r2, margin, True)
     a_c, b_c, c_c, d_c, r2, margin, fixed = best
     # A_inf: least squares of A(omega) = A_inf + Im G(i omega) / omega over the BEM band
     g_fit = _freq_resp(a_c, b_c, c_c, d_c, omegas)

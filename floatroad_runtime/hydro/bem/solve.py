@@ -117,6 +117,9 @@ def radiation_sweep(geometry: RoadGeometry, omegas, settings: MeshSettings | Non
         with np.errstate(divide="ignore"):  # Capytaine's irregular-frequency estimate, no lid
             results = solver.solve_all(problems, progress_bar=False)
         a[k], b[k] = _matrices(results, names)
+        if not (np.all(np.isfinite(a[k])) and np.all(np.isfinite(b[k]))):
+            raise RuntimeError(f"Capytaine failed at omega = {omega} rad/s (see its warnings); "
+                               "nothing was cached for this frequency")
         cache.store(omega, "radiation", added_mass=a[k], damping=b[k])
         n_solved += 1
     seconds = time.perf_counter() - t0

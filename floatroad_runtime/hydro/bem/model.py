@@ -1,0 +1,244 @@
+"""BEM coefficients reduced to the model's DOFs, the ``bem`` hydro set and the coupled model.
+
+* :func:`reduce_sweep` maps the BEM sweep to the model DOFs, ``A_model = T^T A T``.
+* :func:`bem_model` returns the coupled frequency-dependent model: A(omega), B(omega) as an xarray
+  Dataset plus the fitted Cummins radiation state space (:mod:`.radiation_fit`).
+* :func:`bem_set` is the hydro set ``bem``: constant per-pontoon coefficients, the diagonal of the
+  reduced matrices at each DOF's natural frequency (fixed point of omega^2 = k / (m + a(omega))),
+  in the units of :class:`~floatroad_runtime.hydro.coefficients.HydroCoefficients`.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+
+import numpy as np
+import xarray as xr
+
+from floatroad_runtime.errors import InputError
+from floatroad_runtime.hydro.bem.geometry import RoadGeometry
+from floatroad_runtime.hydro.bem.kinematics import dof_names, kinematic_map, reduce_matrix
+from floatroad_runtime.hydro.bem.mesh import MeshSettings, first_irregular_frequency
+from floatroad_runtime.hydro.bem.presets import default_omegas
+from floatroad_runtime.hydro.bem.radiation_fit import (
+    FitSettings,
+    RadiationStateSpace,
+    fit_radiation,
+)
+from floatroad_runtime.hydro.bem.solve import _UNSET, RadiationSweep, radiation_sweep
+from floatroad_runtime.hydro.coefficients import HydroCoefficients
+
+LOG = logging.getLogger(__name__)
+
+#: Keyword options accepted by :func:`bem_set`, :func:`bem_model` and :func:`write_bem_dataset`.
+OPTIONS = ("gap", "panel_size", "lid", "omegas", "cache_dir", "progress", "fit", "fit_settings")
+
+UNITS_A = "kg (w,w); kg m (w,theta); kg m^2 (theta,theta); theta in rad, w in m (down)"
+UNITS_B = "N s/m (w,w); N s (w,theta); N m s (theta,theta); theta in rad, w in m (down)"
+
+
+@dataclass
+class BemModel:
+    """Coupled frequency-dependent hydrodynamics of the road in the model's DOFs.
+
+    Attributes
+    ----------
+    coefficients : xarray.Dataset
+        ``added_mass`` and ``damping`` with dims (omega, influenced_dof, radiating_dof): row =
+        DOF of the force, column = DOF of the motion.
+    radiation : RadiationStateSpace or None
+        Cummins model ``x' = A_r x + B_r y'``, memory force ``C_r x + D_r y'``, plus ``A_inf``.
+    fit_info : dict
+        Fit diagnostics (see :func:`fit_radiation`).
+    sweep : RadiationSweep
+        The raw BEM sweep (BEM DOFs), timing and cache key.
+    """
+
+    coefficients: xr.Dataset
+    radiation: RadiationStateSpace | None
+    fit_info: dict = field(default_factory=dict)
+    sweep: RadiationSweep | None = None
+
+    def to_dataset(self) -> xr.Dataset:
+        """One Dataset with the coefficients and, if fitted, the state-space matrices."""
+        ds = self.coefficients.copy()
+        r = self.radiation
+        if r is not None:
+            ds["a_inf"] = (("influenced_dof", "radiating_dof"), r.a_inf,
+                           {"units": UNITS_A, "long_name": "infinite-frequency added mass"})
+            ds["A_r"] = (("state", "state_in"), r.a_r, {"units": "1/s"})
+            ds["B_r"] = (("state", "radiating_dof"), r.b_r, {"units": "state per unit velocity"})
+            ds["C_r"] = (("influenced_dof", "state"), r.c_r,
+                         {"units": "N or N m per unit state (model DOF force)"})
+            ds["D_r"] = (("influenced_dof", "radiating_dof"), r.d_r, {"units": "as damping"})
+            ds["damping_fit"] = (("omega", "influenced_dof", "radiating_dof"),
+                                 r.damping(ds.omega.values), {"units": UNITS_B})
+            ds["added_mass_fit"] = (("omega", "influenced_dof", "radiating_dof"),
+                                    r.added_mass(ds.omega.values), {"units": UNITS_A})
+            ds.attrs.update({"radiation_order": r.order, "radiation_r2_kernel": r.r2_kernel,
+                             "radiation_passive": int(r.passive),
+                             "radiation_min_eig_re": r.min_eig_re,
+                             "a_inf_spread": self.fit_info.get("a_inf_spread", np.nan),
+                             "cummins": "(M + A_inf) y'' + C_r x + D_r y' + C y' + K y = F; "
+                                        "x' = A_r x + B_r y'"})
+        return ds
+
+
+def _check_options(options: dict) -> None:
+    unknown = sorted(set(options) - set(OPTIONS))
+    if unknown:
+        raise InputError(f"bem option {unknown[0]!r}", options[unknown[0]],
+                         f"one of {', '.join(OPTIONS)}")
+
+
+def _geometry(lengths, width, height, density, depth, water_density, options) -> RoadGeometry:
+    geometry = RoadGeometry.from_road(lengths, width, height, density, depth, water_density,
+                                      gap=float(options.get("gap", 0.0)))
+    if geometry.n_pontoons < 3:
+        raise InputError("lengths", tuple(lengths), "at least 3 pontoons")
+    return geometry
+
+
+def _sweep(geometry: RoadGeometry, water_density: float, g: float, options: dict):
+    omegas = np.asarray(options.get("omegas", default_omegas()), dtype=float)
+    if np.any(np.diff(omegas) <= 0):
+        raise InputError("omegas", omegas.tolist(), "strictly increasing positive values")
+    settings = MeshSettings(float(options.get("panel_size", MeshSettings().panel_size)),
+                            bool(options.get("lid", False)))
+    if not settings.lid and omegas[-1] >= first_irregular_frequency(geometry, g):
+        LOG.warning("omega_max %.2f rad/s is above the first irregular frequency %.2f rad/s of "
+                    "the lid-less hull; results there are unreliable", omegas[-1],
+                    first_irregular_frequency(geometry, g))
+    return radiation_sweep(geometry, omegas, settings, rho=water_density, g=g,
+                           cache_dir=options.get("cache_dir", _UNSET),
+                           progress=bool(options.get("progress", True)))
+
+
+def reduce_sweep(sweep: RadiationSweep, geometry: RoadGeometry) -> xr.Dataset:
+    """A(omega), B(omega) in model DOFs as a Dataset (dims omega, influenced_dof, radiating_dof)."""
+    t = kinematic_map(geometry.lengths)
+    names = dof_names(geometry.n_pontoons)
+    dims = ("omega", "influenced_dof", "radiating_dof")
+    ds = xr.Dataset(
+        {"added_mass": (dims, reduce_matrix(sweep.added_mass, t), {"units": UNITS_A}),
+         "damping": (dims, reduce_matrix(sweep.damping, t), {"units": UNITS_B})},
+        coords={"omega": ("omega", sweep.omegas, {"units": "rad/s"}),
+                "influenced_dof": names, "radiating_dof": names},
+    )
+    ds.attrs.update({"source": "Capytaine radiation problems (floatroad_runtime.hydro.bem)",
+                     "lengths": list(geometry.lengths), "width": geometry.width,
+                     "draft": geometry.draft, "gap": geometry.gap,
+                     "depth": "inf" if np.isinf(geometry.depth) else geometry.depth,
+                     "cache_key": sweep.meta.get("cache_key", ""),
+                     "panel_size": sweep.meta.get("panel_size", np.nan),
+                     "lid": int(bool(sweep.meta.get("lid", False))),
+                     "dof_convention": "w down at the centre; theta right side down; "
+                                       "end pontoons rotate about their hinge"})
+    return ds
+
+
+def bem_model(lengths, width: float, height: float, density: float, depth: float,
+              water_density: float = 1000.0, g: float = 9.81, **options) -> BemModel:
+    """Coupled frequency-dependent model of the road from Capytaine.
+
+    Parameters
+    ----------
+    lengths, width, height, density, depth
+        Road as in the model (m, kg/m^3); ``depth = inf`` for deep water.
+    water_density, g : float
+    **options
+        ``gap`` (m, 0), ``panel_size`` (m, 0.35), ``lid`` (False), ``omegas`` (rad/s,
+        :func:`default_omegas`), ``cache_dir``, ``progress`` (True), ``fit`` (True),
+        ``fit_settings`` (:class:`FitSettings`). Others raise :class:`InputError`.
+    """
+    _check_options(options)
+    geometry = _geometry(lengths, width, height, density, depth, water_density, options)
+    sweep = _sweep(geometry, water_density, g, options)
+    coefficients = reduce_sweep(sweep, geometry)
+    radiation, info = None, {}
+    if options.get("fit", True):
+        radiation, info = fit_radiation(sweep.omegas, coefficients.added_mass.values,
+                                        coefficients.damping.values,
+                                        options.get("fit_settings") or FitSettings())
+    return BemModel(coefficients, radiation, info, sweep)
+
+
+def natural_frequency(omegas, added, stiffness: float, mass: float, iterations: int = 100,
+                      rtol: float = 1e-10) -> float:
+    """Fixed point of omega^2 = k / (m + a(omega)), a interpolated linearly on ``omegas``."""
+    omegas = np.asarray(omegas, dtype=float)
+    omega = float(np.clip(np.sqrt(stiffness / mass), omegas[0], omegas[-1]))
+    for _ in range(iterations):
+        new = float(np.sqrt(stiffness / (mass + np.interp(omega, omegas, added))))
+        if abs(new - omega) <= rtol * omega:
+            omega = new
+            break
+        omega = new
+    else:
+        raise RuntimeError(f"natural-frequency iteration did not converge (last {omega} rad/s)")
+    if not omegas[0] <= omega <= omegas[-1]:
+        raise InputError("omegas", [omegas[0], omegas[-1]],
+                         f"a range that contains the natural frequency {omega:.3f} rad/s")
+    return omega
+
+
+def per_pontoon_coefficients(coefficients: xr.Dataset, lengths, width: float, height: float,
+                             density: float, water_density: float = 1000.0, g: float = 9.81
+                             ) -> tuple[HydroCoefficients, dict]:
+    """Diagonal of the reduced matrices at each DOF's natural frequency, in model units.
+
+    Returns
+    -------
+    HydroCoefficients
+    dict
+        ``omega_heave`` and ``omega_pitch`` (N,) natural frequencies used (NaN for end heave).
+    """
+    lengths = np.asarray(lengths, dtype=float)
+    n = lengths.size
+    omegas = coefficients.omega.values
+    a = coefficients.added_mass.values
+    b = coefficients.damping.values
+    k_d = water_density * g * width
+    m_f_w, m_f_t, c_w, c_t = (np.zeros(n) for _ in range(4))
+    om_w, om_t = np.full(n, np.nan), np.full(n, np.nan)
+    for i, length in enumerate(lengths):
+        mass = density * height * width * length
+        end = i in (0, n - 1)
+        jt = 0 if i == 0 else (2 * n - 3 if i == n - 1 else 2 * i)
+        lever = (4 * length**2 + height**2) / 12 if end else (length**2 + height**2) / 12
+        k_t = k_d * length**3 / (3 if end else 12)
+        om_t[i] = natural_frequency(omegas, a[:, jt, jt], k_t, mass * lever)
+        a_t = np.interp(om_t[i], omegas, a[:, jt, jt])
+        m_f_t[i] = a_t / (width * length * lever)
+        c_t[i] = np.interp(om_t[i], omegas, b[:, jt, jt]) / length
+        if not end:
+            jw = 2 * i - 1
+            om_w[i] = natural_frequency(omegas, a[:, jw, jw], k_d * length, mass)
+            m_f_w[i] = np.interp(om_w[i], omegas, a[:, jw, jw]) / (width * length)
+            c_w[i] = np.interp(om_w[i], omegas, b[:, jw, jw]) / length
+    coeffs = HydroCoefficients(added_mass_heave=m_f_w, added_mass_pitch=m_f_t, damping_heave=c_w,
+                               damping_pitch=c_t, buoyancy=np.full(n, k_d), label="bem")
+    return coeffs, {"omega_heave": om_w, "omega_pitch": om_t}
+
+
+def bem_set(lengths, width: float, height: float, density: float, depth: float,
+            water_density: float = 1000.0, g: float = 9.81, **options) -> HydroCoefficients:
+    """Hydro set ``bem``: constant Capytaine coefficients at each DOF's natural frequency.
+
+    The coupled radiation problem of the whole road is solved (so each pontoon's coefficients
+    include the presence of its neighbours) and the diagonal of ``T^T A T``, ``T^T B T`` is
+    evaluated at the fixed point omega^2 = k / (m + a(omega)) of each DOF, with the buoyancy
+    stiffness (k_d L heave; k_d L^3/12 or k_d L^3/3 pitch) and the structural mass
+    ``rho_0 h B L`` (pitch inertia with the model's (L^2 + h^2)/12 or (4L^2 + h^2)/12 lever).
+    End pontoons do not heave: their heave entries are 0. Options as for :func:`bem_model`
+    (``fit`` is ignored).
+    """
+    _check_options(options)
+    options = {**options, "fit": False}
+    model = bem_model(lengths, width, height, density, depth, water_density, g, **options)
+    coeffs, freqs = per_pontoon_coefficients(model.coefficients, lengths, width, height, density,
+                                             water_density, g)
+    LOG.info("bem set: heave natural frequencies %s rad/s, pitch %s rad/s",
+             np.round(freqs["omega_heave"], 3), np.round(freqs["omega_pitch"], 3))
+    return coeffs

@@ -1,0 +1,90 @@
+"""Capytaine coefficients of a tiny 3-pontoon road: symmetry, positivity, fit, hydro set, I/O.
+
+One coarse sweep (panel 0.6 m, 0.5-4 rad/s, where 0.6 m panels still resolve the waves) is shared
+by the module; the file runs in under a minute on 2 cores. Mesh-converged numbers: docs/bem.md.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+pytest.importorskip("capytaine")
+
+from floatroad_runtime.hydro.bem.model import bem_model, bem_set, per_pontoon_coefficients
+from floatroad_runtime.hydro.bem.radiation_fit import r_squared
+
+pytestmark = pytest.mark.bem
+
+ROAD = dict(lengths=(4.5, 5.5, 4.5), width=5.4, height=1.6, density=102.5, depth=1.6)
+TINY = dict(panel_size=0.6, progress=False, omegas=np.arange(0.5, 4.001, 0.25))
+
+
+@pytest.fixture(scope="module")
+def cache_dir(tmp_path_factory):
+    return tmp_path_factory.mktemp("bem_cache")
+
+
+@pytest.fixture(scope="module")
+def model(cache_dir):
+    return bem_model(**ROAD, cache_dir=cache_dir, **TINY)
+
+
+def test_damping_symmetric_and_positive_semidefinite_at_every_frequency(model):
+    """B(omega) = B^T >= 0 (energy radiated); 1 % asymmetry is the coarse-mesh error."""
+    for b in (model.sweep.damping, model.coefficients.damping.values):
+        for k, bk in enumerate(b):
+            scale = np.abs(bk).max()
+            assert np.abs(bk - bk.T).max() <= 0.01 * scale, model.sweep.omegas[k]
+            assert np.linalg.eigvalsh(0.5 * (bk + bk.T)).min() >= -1e-3 * scale, \
+                model.sweep.omegas[k]
+
+
+def test_added_mass_symmetric(model):
+    for a in model.coefficients.added_mass.values:
+        assert np.abs(a - a.T).max() <= 0.02 * np.abs(a).max()
+
+
+def test_radiation_fit_is_stable_passive_and_accurate(model):
+    r = model.radiation
+    assert np.linalg.eigvals(r.a_r).real.max() < 0.0
+    assert r.passive and r.r2_kernel >= 0.99
+    omegas = model.coefficients.omega.values
+    assert r_squared(model.coefficients.damping.values, r.damping(omegas)) >= 0.99
+    assert r_squared(model.coefficients.added_mass.values, r.added_mass(omegas)) >= 0.99
+
+
+def test_warm_cache_reproduces_cold_run_without_solving(model, cache_dir):
+    warm = bem_model(**ROAD, cache_dir=cache_dir, fit=False, **TINY)
+    assert warm.sweep.n_solved == 0
+    np.testing.assert_array_equal(warm.coefficients.damping.values,
+                                  model.coefficients.damping.values)
+
+
+def test_bem_set_uses_natural_frequency_and_model_units(model, cache_dir):
+    coeffs = bem_set(**ROAD, cache_dir=cache_dir, **TINY)
+    again, freqs = per_pontoon_coefficients(model.coefficients, ROAD["lengths"], ROAD["width"],
+                                            ROAD["height"], ROAD["density"])
+    np.testing.assert_allclose(coeffs.added_mass_pitch, again.added_mass_pitch)
+    assert coeffs.label == "bem" and coeffs.n_pontoons == 3
+    assert coeffs.added_mass_heave[0] == 0.0 and coeffs.added_mass_heave[1] > 0.0
+    # fixed point: omega^2 (m + a) = k for the middle pontoon's heave
+    length, b = ROAD["lengths"][1], ROAD["width"]
+    mass = ROAD["density"] * ROAD["height"] * b * length
+    a = coeffs.added_mass_heave[1] * b * length
+    assert freqs["omega_heave"][1] ** 2 * (mass + a) == pytest.approx(1000 * 9.81 * b * length,
+                                                                      rel=1e-8)
+
+
+def test_saved_dataset_round_trip(tmp_path, model):
+    import xarray as xr
+
+    from floatroad_runtime.hydro.bem.io import save_bem_model
+
+    path = save_bem_model(model, tmp_path)
+    with xr.open_dataset(path, engine="h5netcdf") as ds:
+        assert ds.added_mass.dims == ("omega", "influenced_dof", "radiating_dof")
+        assert "kg" in ds.added_mass.attrs["units"]
+        assert ds.A_r.shape[0] == ds.attrs["radiation_order"]
+        np.testing.assert_allclose(ds.C_r.values, model.radiation.c_r)
+    assert (tmp_path / "bem_diagonal.png").stat().st_size > 0
