@@ -1,0 +1,46 @@
+"""Slow consistency checks of the Capytaine coefficients (run with ``-m slow``).
+
+Haskind relation (Newman 1977 §6.18) and the isolated-pontoon limit of the coupled solve.
+Numbers at the documented mesh are in docs/bem.md (``benchmarks/bem_checks.py``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+pytest.importorskip("capytaine")
+
+from floatroad_runtime.hydro.bem.checks import haskind_check
+from floatroad_runtime.hydro.bem.geometry import RoadGeometry
+from floatroad_runtime.hydro.bem.mesh import MeshSettings
+from floatroad_runtime.hydro.bem.solve import radiation_sweep
+
+pytestmark = [pytest.mark.bem, pytest.mark.slow]
+
+
+@pytest.mark.parametrize("depth", [1.6, np.inf])
+def test_haskind_damping_agrees_with_radiation_damping(depth):
+    """Single pontoon 4.5 x 5.4 x 0.164 m, heave and pitch, within 3 % at 1.5 and 2.5 rad/s."""
+    r = haskind_check(RoadGeometry((4.5,), 5.4, 0.164, depth), [1.5, 2.5], MeshSettings(0.45))
+    np.testing.assert_allclose(r["haskind"], r["radiation"], rtol=0.03)
+
+
+def test_far_apart_pontoons_decouple_and_interact_by_cylindrical_waves():
+    """Two pontoons far apart in deep water: each diagonal block is the isolated pontoon's, and
+    the interaction impedance Z_12 = -omega^2 A_12 + i omega B_12 decays like the radiated
+    cylindrical wave, |Z_12| sqrt(r) = const (r = centre distance, k r >> 1)."""
+    omega = 2.0
+    settings = MeshSettings(0.6)
+    single = radiation_sweep(RoadGeometry((4.5,), 5.4, 0.164, np.inf), [omega], settings,
+                             cache_dir=None, progress=False)
+    scale = np.abs(single.added_mass).max()
+    scaled = []
+    for gap in (100.0, 400.0):
+        pair = radiation_sweep(RoadGeometry((4.5, 4.5), 5.4, 0.164, np.inf, gap=gap), [omega],
+                               settings, cache_dir=None, progress=False)
+        for block in (pair.added_mass[0, :2, :2], pair.added_mass[0, 2:, 2:]):
+            np.testing.assert_allclose(block, single.added_mass[0], atol=0.02 * scale)
+        z12 = -omega**2 * pair.added_mass[0, 0, 2] + 1j * omega * pair.damping[0, 0, 2]
+        scaled.append(abs(z12) * np.sqrt(4.5 + gap))
+    assert scaled[1] == pytest.approx(scaled[0], rel=0.05)
