@@ -137,6 +137,27 @@ def _hydro(table: Mapping, lengths: np.ndarray, road: Mapping, water: Water) -> 
                        overrides, options)
 
 
+def _hydro_and_radiation(table: Mapping, lengths: np.ndarray, road: Mapping, water: Water):
+    """Set ``bem`` is frequency-dependent by default (``[hydro.options] frequency_dependent``):
+    buoyancy as the constant part plus the Cummins radiation model of the coupled road;
+    ``frequency_dependent = false`` gives constant coefficients at each natural frequency."""
+    if table.get("set") != "bem" or not isinstance(table.get("options", {}), Mapping):
+        return _hydro(table, lengths, road, water), None
+    table = dict(table)
+    options = dict(table.get("options", {}))
+    if not isinstance(options.get("frequency_dependent", True), bool):
+        raise InputError("hydro.options.frequency_dependent", options["frequency_dependent"],
+                         "true or false")
+    if not options.pop("frequency_dependent", True):
+        table["options"] = options
+        return _hydro(table, lengths, road, water), None
+    from floatroad_runtime.hydro.bem import bem_model
+    model = bem_model(lengths, road["width"], road["height"], road["density"], water.depth,
+                      water_density=water.density, g=water.g, **options)
+    constant = {k: v for k, v in table.items() if k not in ("set", "options")}
+    return _hydro({"set": "buoyancy", **constant}, lengths, road, water), model.radiation
+
+
 def parse_config(data: Mapping[str, Any], name: str = "") -> Config:
     """Validate a configuration mapping (as read from TOML) into a :class:`Config`."""
     _check_keys(data, TOP_LEVEL, "")
@@ -163,11 +184,11 @@ def parse_config(data: Mapping[str, Any], name: str = "") -> Config:
     # validate geometry before the (possibly expensive) hydro set
     RoadParameters(lengths, road["width"], road["height"], road["density"], schematization,
                    joints, water, build_hydro("none", lengths, 1.0, 1.0, 1.0, water))
-    hydro = _hydro(data.get("hydro", {}), lengths, road, water)
+    hydro, radiation = _hydro_and_radiation(data.get("hydro", {}), lengths, road, water)
     params = RoadParameters(lengths, road["width"], road["height"], road["density"],
                             schematization, joints, water, hydro,
                             name=str(data.get("name", name)),
-                            description=str(data.get("description", "")))
+                            description=str(data.get("description", "")), radiation=radiation)
     sections = {k: copy.deepcopy(data[k]) for k in EXTRA_SECTIONS if k in data}
     return Config(params, sections, copy.deepcopy(dict(data)))
 

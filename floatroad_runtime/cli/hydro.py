@@ -27,8 +27,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         description="Added mass m_f, damping c_d and stiffness k_d of a pontoon vs period, the "
                     "natural-frequency fixed point, the N_m convergence table and the energy "
                     "balance residual.")
-    p.add_argument("--method", default="strip", help=f"one of {', '.join(METHODS)} "
-                   "(default strip)")
+    p.add_argument("--method", default="strip", help=f"one of {', '.join(METHODS)}, bem "
+                   "(default strip; bem: the whole road with Capytaine, needs --out)")
     p.add_argument("--depth", type=float, default=1.1, help="water depth H0 [m] (default 1.1)")
     p.add_argument("--length", type=float, default=3.5, help="pontoon length L0 [m]")
     p.add_argument("--width", type=float, default=5.4, help="pontoon width B [m]")
@@ -41,6 +41,10 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                         "frequencies (thesis Fig. 9.19)")
     p.add_argument("--n-modes", type=int, default=80, help="N_m (default 80)")
     p.add_argument("--json", action="store_true", help="print the results as JSON on stdout")
+    p.add_argument("--preset", default=None,
+                   help="--method bem: the road (a preset; default thesis-final)")
+    p.add_argument("--config", type=Path, default=None,
+                   help="--method bem: the road as a CONFIG.toml")
     p.add_argument("--out", type=Path, default=None,
                    help="directory for hydro_<method>.json, .csv and PNG plots")
     p.set_defaults(func=run)
@@ -93,10 +97,35 @@ COLUMNS = ("period_s", "m_f_heave", "c_d_heave", "m_f_pitch", "c_d_pitch", "m_f_
            "c_d_pitch_centre", "k_d_heave", "k_d_pitch", "w_mid_abs", "energy_residual")
 
 
+def run_bem(args) -> int:
+    """``--method bem``: coupled Capytaine coefficients of a whole road, NetCDF + plots."""
+    from floatroad_runtime.cli._common import config_from_args
+    from floatroad_runtime.hydro.bem import bem_model
+    from floatroad_runtime.hydro.bem.io import save_bem_model
+
+    if args.out is None:
+        raise InputError("--out", None, "a folder for bem.nc and the plots (--method bem)")
+    args.hydro = None
+    args.default_preset = "thesis-final"
+    args.config = str(args.config) if args.config else None
+    road = config_from_args(args).road
+    model = bem_model(road.lengths, road.width, road.height, road.density, road.water.depth,
+                      water_density=road.water.density, g=road.water.g)
+    path = save_bem_model(model, args.out)
+    r = model.radiation
+    summary = {"file": str(path), "road": road.name, "n_omega": int(model.coefficients.omega.size),
+               "radiation_order": r.order if r else None,
+               "r2_kernel": r.r2_kernel if r else None, "passive": r.passive if r else None}
+    print(json.dumps(summary) if args.json else "\n".join(f"{k}: {v}" for k, v in summary.items()))
+    return 0
+
+
 def run(args) -> int:
     """Compute the tables for ``args.method`` and report/write them."""
     from floatroad_runtime.hydro.tables import METHODS, Pontoon
 
+    if args.method == "bem":
+        return run_bem(args)
     _validate(args)
     periods = np.array(args.periods if args.periods else DEFAULT_PERIODS, dtype=float)
     pontoon = Pontoon(length=args.length, width=args.width, height=args.height,
