@@ -9,11 +9,12 @@ rigid_mv.m) including its two slips on the last pontoon (docs/errata.md, E5/E6).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sps
 
-from floatroad_runtime.model import Model, pontoon_dofs
+from floatroad_runtime.model import Model
 from floatroad_runtime.traffic import Axles, Traffic
 
 
@@ -27,19 +28,24 @@ class LoadTable:
 
 
 def load_table(model: Model, thesis_literal: bool = False) -> LoadTable:
+    """The per-pontoon tables from the generated ``pontoon_*_load`` functions (O(N))."""
     n = model.road.n_pontoons
+    lengths = model.road.lengths
     dofs = np.full((n, 2), -1)
     c0 = np.zeros((n, 2))
     c1 = np.zeros((n, 2))
-    starts = model.road.pontoon_starts
-    for i, d in enumerate(pontoon_dofs(n)):
-        b0 = model.load_matrix([starts[i]]).toarray()[0, d]
-        b1 = model.load_matrix([starts[i] + 1e-3 * model.road.lengths[i]]).toarray()[0, d]
-        dofs[i, : d.size] = d
-        c0[i, : d.size] = b0
-        c1[i, : d.size] = (b1 - b0) / (1e-3 * model.road.lengths[i])
+    for kind, idx in (("left", np.array([0])), ("mid", np.arange(1, n - 1)),
+                      ("right", np.array([n - 1]))):
+        fn = getattr(model.gen, f"pontoon_{kind}_load")
+        b0 = fn(lengths[idx], 0.0)[..., 0]                 # (k, local dofs)
+        b1 = fn(lengths[idx], 1.0)[..., 0] - b0            # linear in xi
+        width = b0.shape[-1]
+        c0[idx, :width], c1[idx, :width] = b0, b1
+    dofs[0, 0], dofs[n - 1, 0] = 0, 2 * n - 3
+    dofs[1:n - 1, 0] = 2 * np.arange(1, n - 1) - 1
+    dofs[1:n - 1, 1] = 2 * np.arange(1, n - 1)
     if thesis_literal:  # E5: moment of the last pontoon about its centre, with a minus sign
-        c0[n - 1, 0] = 0.5 * model.road.lengths[-1]
+        c0[n - 1, 0] = 0.5 * lengths[-1]
         c1[n - 1, 0] = -1.0
     return LoadTable(dofs, c0, c1)
 
@@ -63,7 +69,7 @@ class LoadEvaluator:
             ev = np.union1d(ev, self.axles.start_times + self.boundaries[-2])
         return ev
 
-    @property
+    @cached_property
     def basis(self) -> np.ndarray:
         """E (2N x n_dofs): rows e0_i and e1_i with b(x) = e0_i + xi e1_i on pontoon i."""
         n = self.model.road.n_pontoons
