@@ -32,6 +32,7 @@ import scipy.linalg as sl
 import scipy.signal as ss
 import scipy.sparse as sps
 from scipy.integrate import solve_ivp
+from threadpoolctl import threadpool_limits
 
 from floatroad_runtime.errors import InputError
 from floatroad_runtime.loads import LoadEvaluator
@@ -174,7 +175,10 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
         y, v, ey, ev, stats = integrate_newmark(model, loads, t, events)
     else:
         if method == "exact":
-            X, EX, stats = _exact(model, loads, t, events, S)
+            # the modal products are tall and thin (steps x modes): one BLAS thread is 2-3x
+            # faster than two on a machine with any other load (docs/performance.md)
+            with threadpool_limits(limits=1, user_api="blas"):
+                X, EX, stats = _exact(model, loads, t, events, S)
         elif method == "scipy":
             X, EX, stats = _scipy(model, loads, t, events, settings or ScipySettings())
         else:
