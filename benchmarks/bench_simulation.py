@@ -51,6 +51,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--repeats", type=int, default=5)
     p.add_argument("--quick", action="store_true", help="one repeat, skip the N = 1000 case")
+    p.add_argument("--skip-large", action="store_true", help="skip the N = 1000 case")
     args = p.parse_args(argv)
     repeats = 1 if args.quick else args.repeats
     final = Model(load_preset("thesis-final").road)
@@ -70,7 +71,7 @@ def main(argv=None):
     for row in case("N=20 platoon 74.8 m, 120 km/h, 30 s, 0.6 ms", final, platoon, 30.0, 6e-4,
                     methods, repeats):
         print(row, flush=True)
-    if not args.quick:
+    if not (args.quick or args.skip_large):
         data = preset_data("thesis-reference")
         data["road"]["n_pontoons"] = 1000
         big = Model(parse_config(data).road)
