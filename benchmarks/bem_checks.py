@@ -30,7 +30,7 @@ from floatroad_runtime.hydro.bem.kinematics import dof_names, kinematic_map, red
 from floatroad_runtime.hydro.bem.mesh import MeshSettings
 from floatroad_runtime.hydro.bem.model import bem_model, per_pontoon_coefficients
 from floatroad_runtime.hydro.bem.presets import THESIS_FINAL, default_omegas
-from floatroad_runtime.hydro.bem.radiation_fit import r_squared
+from floatroad_runtime.hydro.bem.radiation_fit import FitSettings, r_squared
 from floatroad_runtime.hydro.bem.solve import radiation_sweep
 
 LOG = logging.getLogger("bem_checks")
@@ -127,7 +127,8 @@ def _reduced(sweep, geometry):
 def fit(args) -> None:
     t0 = time.perf_counter()
     model = bem_model(P["lengths"], P["width"], P["height"], P["density"], P["depth"],
-                      panel_size=args.panel, cache_dir=args.cache_dir)
+                      panel_size=args.panel, cache_dir=args.cache_dir,
+                      fit_settings=FitSettings(max_order=args.max_order))
     seconds = time.perf_counter() - t0
     r = model.radiation
     ds = model.coefficients
@@ -156,6 +157,7 @@ def main(argv=None) -> int:
                         choices=["convergence", "haskind", "strip", "coupling", "fit"])
     parser.add_argument("--panel", type=float, default=MeshSettings().panel_size)
     parser.add_argument("--cache-dir", type=Path, default=None)
+    parser.add_argument("--max-order", type=int, default=FitSettings().max_order)
     parser.add_argument("--write", type=Path, default=None, help="fit: also write bem.nc here")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import xarray as xr
+from scipy.optimize import brentq
 
 from floatroad_runtime.errors import InputError
 from floatroad_runtime.hydro.bem.geometry import RoadGeometry
@@ -164,23 +165,26 @@ def bem_model(lengths, width: float, height: float, density: float, depth: float
     return BemModel(coefficients, radiation, info, sweep)
 
 
-def natural_frequency(omegas, added, stiffness: float, mass: float, iterations: int = 100,
-                      rtol: float = 1e-10) -> float:
-    """Fixed point of omega^2 = k / (m + a(omega)), a interpolated linearly on ``omegas``."""
+def natural_frequency(omegas, added, stiffness: float, mass: float) -> float:
+    """Lowest root of omega^2 (m + a(omega)) = k, a interpolated linearly on ``omegas``.
+
+    The root is bracketed on the frequency grid and refined by Brent's method, so a
+    non-monotonic a(omega) cannot make a fixed-point iteration wander off the grid.
+    """
     omegas = np.asarray(omegas, dtype=float)
-    omega = float(np.clip(np.sqrt(stiffness / mass), omegas[0], omegas[-1]))
-    for _ in range(iterations):
-        new = float(np.sqrt(stiffness / (mass + np.interp(omega, omegas, added))))
-        if abs(new - omega) <= rtol * omega:
-            omega = new
-            break
-        omega = new
-    else:
-        raise RuntimeError(f"natural-frequency iteration did not converge (last {omega} rad/s)")
-    if not omegas[0] <= omega <= omegas[-1]:
-        raise InputError("omegas", [omegas[0], omegas[-1]],
-                         f"a range that contains the natural frequency {omega:.3f} rad/s")
-    return omega
+    added = np.asarray(added, dtype=float)
+
+    def residual(w: float) -> float:
+        return w * w * (mass + np.interp(w, omegas, added)) - stiffness
+
+    values = omegas**2 * (mass + added) - stiffness
+    change = np.nonzero(np.sign(values[:-1]) != np.sign(values[1:]))[0]
+    if values[0] > 0.0 or change.size == 0:
+        raise InputError("omegas", [float(omegas[0]), float(omegas[-1])],
+                         "a range that contains the natural frequency "
+                         f"(k = {stiffness:.4g}, m = {mass:.4g})")
+    k = int(change[0])
+    return float(brentq(residual, omegas[k], omegas[k + 1], xtol=1e-12, rtol=1e-12))
 
 
 def per_pontoon_coefficients(coefficients: xr.Dataset, lengths, width: float, height: float,
