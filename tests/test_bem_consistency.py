@@ -1,4 +1,4 @@
-"""Slow consistency checks of the Capytaine coefficients (run with ``-m slow``).
+"""Consistency checks of the Capytaine coefficients on a single pontoon and a far-apart pair.
 
 Haskind relation (Newman 1977 §6.18) and the isolated-pontoon limit of the coupled solve.
 Numbers at the documented mesh are in docs/bem.md (``benchmarks/bem_checks.py``).
@@ -16,7 +16,7 @@ from floatroad_runtime.hydro.bem.geometry import RoadGeometry
 from floatroad_runtime.hydro.bem.mesh import MeshSettings
 from floatroad_runtime.hydro.bem.solve import radiation_sweep
 
-pytestmark = [pytest.mark.bem, pytest.mark.slow]
+pytestmark = pytest.mark.bem
 
 
 @pytest.mark.parametrize("depth", [1.6, np.inf])
