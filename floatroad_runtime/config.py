@@ -7,6 +7,7 @@ Validation happens once, here, at the edge. Unknown keys, wrong types and imposs
 from __future__ import annotations
 
 import copy
+import dataclasses
 import importlib
 import sys
 from collections.abc import Mapping
@@ -155,7 +156,9 @@ def _hydro_and_radiation(table: Mapping, lengths: np.ndarray, road: Mapping, wat
     model = bem_model(lengths, road["width"], road["height"], road["density"], water.depth,
                       water_density=water.density, g=water.g, **options)
     constant = {k: v for k, v in table.items() if k not in ("set", "options")}
-    return _hydro({"set": "buoyancy", **constant}, lengths, road, water), model.radiation
+    hydro = _hydro({"set": "buoyancy", **constant}, lengths, road, water)
+    label = "bem (frequency-dependent, Cummins)"
+    return dataclasses.replace(hydro, label=label), model.radiation
 
 
 def parse_config(data: Mapping[str, Any], name: str = "") -> Config:
