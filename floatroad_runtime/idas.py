@@ -78,9 +78,7 @@ def integrate_idas(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np
 
     for k in range(bounds.size - 1):
         a, b = bounds[k], bounds[k + 1]
-        f1, f3 = loads(np.array([a + 0.25 * (b - a), a + 0.75 * (b - a)]))
-        slope = 2 * (f3 - f1) / (b - a)
-        f0 = f1 - slope * 0.25 * (b - a)
+        (f0,), (slope,) = loads.linear_pieces(a, b)
         first = int(np.searchsorted(t, a, side="right"))      # first grid point > a
         last = int(np.searchsorted(t, b, side="right")) - 1   # last grid point <= b
         tau = 0.0

@@ -116,6 +116,16 @@ class LoadEvaluator:
         x = np.where(ax.directions[axle] > 0, s, total - s)
         return rows, axle, x
 
+    def linear_pieces(self, start: np.ndarray, end: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray]:
+        """(F(start+), dF/dt) on intervals (start, end) without an event inside, where F is
+        linear: evaluated at the quarter points, never at the jumps. Shapes (k, n_dofs)."""
+        start, end = np.atleast_1d(start), np.atleast_1d(end)
+        h = end - start
+        q1, q3 = self(start + h / 4), self(start + 3 * h / 4)
+        slope = 2 * (q3 - q1) / h[:, None]
+        return q1 - slope * (h / 4)[:, None], slope
+
     def __call__(self, t: np.ndarray) -> np.ndarray:
         """F at times t, shape (len(t), n_dofs)."""
         return self.weights(t) @ self.basis

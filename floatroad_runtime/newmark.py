@@ -46,10 +46,7 @@ def integrate_newmark(model: Model, loads: LoadEvaluator, t: np.ndarray, events:
     v = np.zeros(n)
     for k in range(bounds.size - 1):
         lo, hi = bounds[k], bounds[k + 1]
-        # the load is linear on (lo, hi): evaluate from the interior
-        q1, q3 = loads(np.array([lo + 0.25 * (hi - lo), lo + 0.75 * (hi - lo)]))
-        slope = 2 * (q3 - q1) / (hi - lo)
-        f_lo = q1 - slope * 0.25 * (hi - lo)
+        (f_lo,), (slope,) = loads.linear_pieces(lo, hi)
         a = (f_lo - C @ v - K @ y) / m_diag
         first = int(np.searchsorted(t, lo, side="right"))
         last = int(np.searchsorted(t, hi, side="right")) - 1

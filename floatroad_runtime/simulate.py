@@ -259,10 +259,7 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     if pieces:
         pk, pa, pb = (np.array(v) for v in zip(*pieces, strict=True))
         h = pb - pa
-        Fq1 = loads(pa + h / 4)
-        Fq3 = loads(pa + 3 * h / 4)
-        pslope = 2 * (Fq3 - Fq1) / h[:, None]
-        F0 = Fq1 - pslope * (h / 4)[:, None]
+        F0, pslope = loads.linear_pieces(pa, pb)
         q1, q2 = _phi(lam[None, :] * h[:, None], h[:, None])
         piece_contrib = q1 * (F0 @ W.T) + q2 * (pslope @ W.T)
         carried = piece_contrib * np.exp(lam[None, :] * (t[pk + 1] - pb)[:, None])
@@ -313,10 +310,7 @@ def _scipy(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     nfev = 0
     for k in range(bounds.size - 1):
         a, b = bounds[k], bounds[k + 1]
-        # the load is linear on (a, b): evaluate it from the interior, never at the jump
-        f_a, f_mid = loads(np.array([a + 0.25 * (b - a), a + 0.75 * (b - a)]))
-        slope = 2 * (f_mid - f_a) / (b - a)
-        f0 = f_a - slope * 0.25 * (b - a)
+        (f0,), (slope,) = loads.linear_pieces(a, b)
 
         def rhs(time, state, f0=f0, slope=slope, a=a):
             force = f0 + slope * (time - a)
