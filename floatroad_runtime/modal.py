@@ -113,13 +113,14 @@ def unstable_modes(model: Model) -> list[Mode]:
 
 
 def format_table(mode_list: list[Mode]) -> str:
-    """A readable table of modes (both conventions)."""
+    """A readable table of modes: lambda = re +- i im (the conjugate pair) and omega_thesis."""
     head = (f"{'#':>3}  {'lambda [1/s]':>26}  {'omega_thesis [1/s]':>26}  {'f [Hz]':>8}  "
             f"{'zeta [-]':>9}  stable")
     lines = [head, "-" * len(head)]
     for i, m in enumerate(mode_list, 1):
         om = m.omega_thesis
-        lines.append(f"{i:>3}  {m.lam.real:>12.5g} {m.lam.imag:+12.5g}i  {om.real:>12.5g} "
-                     f"{om.imag:+12.5g}i  {m.freq_hz:>8.4f}  {m.damping_ratio:>9.4g}  "
-                     f"{'yes' if m.stable else 'NO'}")
+        pm = "+-" if m.lam.imag else "  "
+        lines.append(f"{i:>3}  {m.lam.real:>12.5g} {pm}{abs(m.lam.imag):>10.5g}i  "
+                     f"{om.real:>12.5g} {pm}{abs(om.imag):>10.5g}i  {m.freq_hz:>8.4f}  "
+                     f"{m.damping_ratio:>9.4g}  {'yes' if m.stable else 'NO'}")
     return "\n".join(lines)
