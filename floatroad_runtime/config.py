@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-import importlib
 import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -25,6 +24,7 @@ from floatroad_runtime.hydro.registry import (
     THESIS_APPENDIX_V1,
     build_hydro,
 )
+from floatroad_runtime.model import generated_module
 from floatroad_runtime.parameters import RoadParameters, Water
 
 if sys.version_info >= (3, 11):
@@ -179,7 +179,7 @@ def parse_config(data: Mapping[str, Any], name: str = "") -> Config:
     if schematization not in generated.SCHEMATIZATIONS:
         raise InputError("road.schematization", schematization,
                          f"one of {', '.join(generated.SCHEMATIZATIONS)}")
-    gen = _generated_numpy(schematization)
+    gen = generated_module(schematization)
     water_t = data.get("water", {})
     _check_keys(water_t, WATER_KEYS, "water")
     water = Water(**{k: _number(v, f"water.{k}") for k, v in water_t.items()})
@@ -194,10 +194,6 @@ def parse_config(data: Mapping[str, Any], name: str = "") -> Config:
                             description=str(data.get("description", "")), radiation=radiation)
     sections = {k: copy.deepcopy(data[k]) for k in EXTRA_SECTIONS if k in data}
     return Config(params, sections, copy.deepcopy(dict(data)))
-
-
-def _generated_numpy(schematization: str):
-    return importlib.import_module(f"generated.{schematization}_numpy")
 
 
 def read_toml(path: str | Path) -> dict[str, Any]:

@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from floatroad_runtime.io import write_atomic  # noqa: E402
-from floatroad_runtime.responses import Extremes, station_matrix  # noqa: E402
+from floatroad_runtime.responses import Extremes, station_matrix, theta_dofs  # noqa: E402
 from floatroad_runtime.simulate import SimulationResult  # noqa: E402
 
 
@@ -28,7 +28,6 @@ def plot_time_histories(result: SimulationResult, stations_m: list[float], a_lim
     rows = station_matrix(model, np.array(stations_m) - 1e-9)
     acc = result.a @ rows.T
     idx, _ = model.locate(np.array(stations_m) - 1e-9)
-    from floatroad_runtime.responses import theta_dofs
     grad = np.degrees(result.y[:, theta_dofs(model)[idx]])
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
     for k, x in enumerate(stations_m):

@@ -317,20 +317,16 @@ def _scipy(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
             return A @ state + np.concatenate([np.zeros(n), Minv @ force, np.zeros(nx)])
 
         inside = (t >= a) & (t <= b) if k == bounds.size - 2 else (t >= a) & (t < b)
-        sol = solve_ivp(rhs, (a, b), x, method=settings.method, t_eval=t[inside],
+        n_out = int(inside.sum())
+        t_eval = t[inside] if n_out and t[inside][-1] == b else np.append(t[inside], b)
+        sol = solve_ivp(rhs, (a, b), x, method=settings.method, t_eval=t_eval,
                         rtol=settings.rtol, atol=settings.atol, jac=A)
         if not sol.success:
             raise RuntimeError(f"solve_ivp failed on [{a}, {b}]: {sol.message}")
         nfev += sol.nfev
-        X[inside] = sol.y.T
-        x = sol.y[:, -1] if sol.t.size and sol.t[-1] == b else _finish(rhs, a, b, x, settings, A)
+        X[inside] = sol.y.T[:n_out]
+        x = sol.y[:, -1]                 # the state at b: the start of the next interval
         if k < events.size:
             EX[k] = x
     stats = {"nfev": nfev, "intervals": int(bounds.size - 1)}
     return X, EX, stats
-
-
-def _finish(rhs, a, b, x, settings, A):
-    sol = solve_ivp(rhs, (a, b), x, method=settings.method, rtol=settings.rtol,
-                    atol=settings.atol, jac=A)
-    return sol.y[:, -1]
