@@ -7,6 +7,19 @@ from floatroad_runtime.presets import preset_data
 
 SMALL_LENGTHS = [4.5, 5.5, 4.5, 5.5, 4.5]
 
+#: the same small road as a TOML text, for command-line tests that need a file
+SMALL_ROAD_TOML = """[road]
+lengths = [4.5, 5.5, 4.5, 5.5, 4.5]
+width = 5.4
+height = 1.6
+density = 102.5
+[joints]
+k = 4e3
+c = 4e5
+[hydro]
+set = "thesis"
+"""
+
 
 def small_data(**overrides) -> dict:
     """thesis-final with five pontoons (App. V.1 hydrodynamic set, c = 4e5 Ns/m)."""

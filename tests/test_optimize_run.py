@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from _roads import small_data
+from _roads import SMALL_ROAD_TOML, small_data
 
 from floatroad_runtime.cli import main
 from floatroad_runtime.config import parse_config
@@ -98,18 +98,7 @@ def test_min_max_acceleration_at_given_length_with_joint_limit():
 
 def test_cli_text_report_prints_optimum_beside_baseline(tmp_path, capsys):
     cfg = tmp_path / "small.toml"
-    cfg.write_text("""
-[road]
-lengths = [4.5, 5.5, 4.5, 5.5, 4.5]
-width = 5.4
-height = 1.6
-density = 102.5
-[joints]
-k = 4e3
-c = 4e5
-[hydro]
-set = "thesis"
-[optimize]
+    cfg.write_text(SMALL_ROAD_TOML + """[optimize]
 speeds_kmh = [80, 120]
 starts = []
 """)

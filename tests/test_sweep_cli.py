@@ -12,24 +12,13 @@ from pathlib import Path
 
 import pytest
 import xarray as xr
+from _roads import SMALL_ROAD_TOML
 
 from floatroad_runtime.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
 
-SMALL = """
-name = "small-sweep"
-[road]
-lengths = [4.5, 5.5, 4.5, 5.5, 4.5]
-width = 5.4
-height = 1.6
-density = 102.5
-[joints]
-k = 4e3
-c = 4e5
-[hydro]
-set = "thesis"
-[sweep]
+SMALL = 'name = "small-sweep"\n' + SMALL_ROAD_TOML + """[sweep]
 speeds_kmh = [80]
 tail_s = 0.5
 [sweep.parameters]
