@@ -8,7 +8,7 @@ pontoon) are skipped. docs/errata.md lists every disagreement.
 import numpy as np
 import pytest
 
-from floatroad_runtime import Model, load_preset
+from floatroad_runtime import Model
 from floatroad_runtime.config import with_overrides
 from floatroad_runtime.presets import parse_config, preset_data
 
@@ -147,4 +147,3 @@ def test_assembly_equals_matrices_m_of_appendix_v2(n):
                               (797.5, 1753.9, 672.9, 1753.9, 672.9))
     np.testing.assert_allclose(model.K.toarray(), K_ref, rtol=1e-13, atol=1e-8)
     np.testing.assert_allclose(model.M.toarray(), M_ref, rtol=1e-13, atol=1e-8)
-    assert load_preset  # the presets module is importable alongside
