@@ -1,18 +1,18 @@
-"""CasADi IDAS integration of the road's DAE, from load event to load event (thesis §6.1).
+"""CasADi IDAS integration of the road's equations of motion, one integrator call (thesis §6.1).
 
-Residual handed to IDAS (index 1, a = y'' algebraic)::
+States and right-hand side handed to IDAS (eq 9.11 solved for the accelerations)::
 
-    x = [y, v, tau],  x' = T [v, a, 1],  0 = M a + C v + K y - (F0 + tau F1)
+    x = [y, v, x_r, tau],  x' = [v, a, A_r x_r + B_r v, 1],
+    a = M_inf^-1 (u0 + tau u1 - (C + D_r) v - K y - C_r x_r)
 
-with scaled time s (t = t_start + T s). Between two events the load is F0 + tau F1 with tau the
-time since the interval start, carried as a state (no explicit time inside the integrator). One
-integrator with outputs at s = 1..m serves every run of m uniform grid steps (T = dt) and, with
-m = 1, the partial steps to and from an event (T = the partial length); they are cached by m.
+Time is carried as the state tau (no explicit time inside the integrator). Between two load
+events the load is linear, F = u0 + tau u1; its coefficients are CasADi's piecewise-constant
+control ``u`` on the output grid joined with the events. CasADi hands IDAS a stop time at every
+change of ``u`` (IDASetStopTime), so no step crosses a load discontinuity, and the outputs on the
+grid are IDAS' own interpolants: the whole simulation is one integrator call.
 """
 
 from __future__ import annotations
-
-from functools import lru_cache
 
 import casadi as ca
 import numpy as np
@@ -21,98 +21,57 @@ import scipy.sparse as sps
 from floatroad_runtime.loads import LoadEvaluator
 from floatroad_runtime.model import Model
 
+DEFAULT_OPTIONS = {"calc_ic": True, "linear_solver": "csparse", "max_num_steps": 10**8}
 
-class _Integrators:
-    def __init__(self, model: Model, reltol: float, abstol: float, options: dict) -> None:
-        n = model.n_dofs
-        nx = model.n_radiation_states
-        M_inf = model.mass_with_radiation()
-        C_all = model.damping_with_radiation()
-        M, C, K = (ca.DM(ca.Sparsity.triplet(n, n, m.tocoo().row.tolist(),
-                                             m.tocoo().col.tolist()), m.tocoo().data.tolist())
-                   for m in (sps.csr_matrix(M_inf), sps.csr_matrix(C_all), model.K))
-        y, v, a = ca.SX.sym("y", n), ca.SX.sym("v", n), ca.SX.sym("a", n)
-        xr = ca.SX.sym("x_r", nx)
-        tau, T = ca.SX.sym("tau"), ca.SX.sym("T")
-        F0, F1 = ca.SX.sym("F0", n), ca.SX.sym("F1", n)
-        alg = ca.mtimes(M, a) + ca.mtimes(C, v) + ca.mtimes(K, y) - F0 - tau * F1
-        ode = [v, a]
-        rad = model.radiation
-        if rad is not None:  # Cummins memory states: x_r' = A_r x_r + B_r v, force C_r x_r
-            alg += ca.mtimes(ca.DM(np.asarray(rad.c_r)), xr)
-            ode.append(ca.mtimes(ca.DM(np.asarray(rad.a_r)), xr)
-                       + ca.mtimes(ca.DM(np.asarray(rad.b_r)), v))
-        self.dae = {"x": ca.vertcat(y, v, xr, tau), "z": a, "p": ca.vertcat(F0, F1, T),
-                    "ode": T * ca.vertcat(*ode, 1), "alg": alg}
-        # z0 = M^-1 (F - C v - K y) is passed consistent; IDAS' own initial-condition solve
-        # (calc_ic) then converges at once and also sets the state derivatives
-        self.opts = {"reltol": reltol, "abstol": abstol, "calc_ic": True, **options}
-        self.n, self.nx = n, nx
-        self.model = model
-        self.get = lru_cache(maxsize=None)(self._build)
 
-    def consistent_acceleration(self, x: np.ndarray, force: np.ndarray) -> np.ndarray:
-        from floatroad_runtime.simulate import _accelerations
-        n = self.n
-        return _accelerations(self.model, force[None, :], x[None, :n], x[None, n:2 * n],
-                              x[None, 2 * n:])[0]
+def _dm(matrix) -> ca.DM:
+    coo = sps.coo_matrix(matrix)
+    return ca.DM(ca.Sparsity.triplet(*coo.shape, coo.row.tolist(), coo.col.tolist()),
+                 coo.data.tolist())
 
-    def _build(self, m: int) -> ca.Function:
-        return ca.integrator(f"road_{m}", "idas", self.dae, 0.0, np.arange(1.0, m + 1.0),
-                             self.opts)
+
+def road_ode(model: Model) -> dict:
+    """The first-order system above as a CasADi ``integrator`` dictionary (x, u, ode)."""
+    n, nx = model.n_dofs, model.n_radiation_states
+    rad = model.radiation
+    if rad is None:   # M is diagonal for every schematization (no inertia coupling, III.68)
+        m_inv = _dm(sps.diags(1.0 / model.M.diagonal()))
+    else:
+        m_inv = ca.DM(np.linalg.inv(model.mass_with_radiation()))
+    y, v, xr = ca.SX.sym("y", n), ca.SX.sym("v", n), ca.SX.sym("x_r", nx)
+    tau, u = ca.SX.sym("tau"), ca.SX.sym("u", 2 * n)
+    force = u[:n] + tau * u[n:] - ca.mtimes(_dm(model.damping_with_radiation()), v) \
+        - ca.mtimes(_dm(model.K), y)
+    ode = [v]
+    if rad is not None:   # Cummins memory states: x_r' = A_r x_r + B_r v, force C_r x_r
+        force -= ca.mtimes(ca.DM(np.asarray(rad.c_r)), xr)
+        ode.append(ca.mtimes(ca.DM(np.asarray(rad.a_r)), xr)
+                   + ca.mtimes(ca.DM(np.asarray(rad.b_r)), v))
+    ode.insert(1, ca.mtimes(m_inv, force))
+    return {"x": ca.vertcat(y, v, xr, tau), "u": u, "ode": ca.vertcat(*ode, 1)}
+
+
+def load_controls(loads: LoadEvaluator, t_out: np.ndarray, events: np.ndarray) -> np.ndarray:
+    """Columns [u0; u1] of F = u0 + tau u1 on each interval (t_out[k-1], t_out[k]]."""
+    bounds = np.concatenate(([0.0], events, [t_out[-1]]))
+    f0, slope = loads.linear_pieces(bounds[:-1], bounds[1:])
+    u = np.hstack([f0 - bounds[:-1, None] * slope, slope])
+    mid = 0.5 * (t_out + np.concatenate(([0.0], t_out[:-1])))
+    return u[np.searchsorted(bounds, mid) - 1].T
 
 
 def integrate_idas(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray,
                    settings) -> tuple:
     """States on the grid ``t`` and at the ``events`` (see :func:`simulate.simulate`)."""
-    ints = _Integrators(model, settings.reltol, settings.abstol, settings.options)
-    n = ints.n
-    dt = t[1] - t[0]
-    bounds = np.concatenate(([t[0]], events, [t[-1]]))
-    ns = 2 * n + ints.nx
-    X = np.zeros((t.size, ns))
-    EX = np.zeros((events.size, ns))
-    x = np.zeros(ns)
-    z = np.zeros(n)
-    calls = 0
-
-    for k in range(bounds.size - 1):
-        a, b = bounds[k], bounds[k + 1]
-        (f0,), (slope,) = loads.linear_pieces(a, b)
-        first = int(np.searchsorted(t, a, side="right"))      # first grid point > a
-        last = int(np.searchsorted(t, b, side="right")) - 1   # last grid point <= b
-        tau = 0.0
-        if last >= first:
-            g1 = t[first]
-            xs, z = _advance_from(ints, x, z, 0.0, g1 - a, 1, f0, slope, n)
-            calls += 1
-            x = xs[-1]
-            X[first] = x
-            tau = g1 - a
-            m = last - first
-            if m:
-                xs, z = _advance_from(ints, x, z, tau, dt, m, f0, slope, n)
-                calls += 1
-                X[first + 1: last + 1] = xs
-                x = xs[-1]
-                tau += m * dt
-            if t[last] < b:
-                x, z = _advance_from(ints, x, z, tau, b - t[last], 1, f0, slope, n)
-                x = x[-1]
-                calls += 1
-        else:
-            xs, z = _advance_from(ints, x, z, 0.0, b - a, 1, f0, slope, n)
-            calls += 1
-            x = xs[-1]
-        if k < events.size:
-            EX[k] = x
-    return X, EX, {"integrator_calls": calls, "integrators_built": ints.get.cache_info().currsize}
-
-
-def _advance_from(ints, x, z, tau, T, m, f0, slope, n):
-    """Integrate m scaled steps of length T from time-in-interval tau; states after each."""
-    z = ints.consistent_acceleration(x, f0 + tau * slope)
-    res = ints.get(m)(x0=np.concatenate([x, [tau]]), z0=z,
-                      p=np.concatenate([f0, slope, [T]]))
-    xf = np.array(res["xf"])
-    return xf[:-1].T, np.array(res["zf"])[:, -1]
+    t_out = np.union1d(t[1:], events)
+    opts = {**DEFAULT_OPTIONS, "reltol": settings.reltol, "abstol": settings.abstol,
+            **settings.options}
+    integrator = ca.integrator("road", "idas", road_ode(model), float(t[0]), t_out, opts)
+    ns = 2 * model.n_dofs + model.n_radiation_states
+    res = integrator(x0=np.zeros(ns + 1), u=load_controls(loads, t_out, events))
+    x_out = np.asarray(res["xf"]).T[:, :ns]
+    X = np.vstack([np.zeros(ns), x_out[np.searchsorted(t_out, t[1:])]])
+    EX = x_out[np.searchsorted(t_out, events)]
+    stats = integrator.stats()
+    return X, EX, {"integrator_calls": 1, "steps": int(stats["nsteps"]),
+                   "error_test_failures": int(stats["netfails"])}

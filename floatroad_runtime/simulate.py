@@ -14,7 +14,8 @@ across an event.
 ``scipy``
     ``scipy.integrate.solve_ivp`` (Radau or BDF) from event to event: an independent reference.
 ``idas``
-    CasADi's IDAS on the generated model's residual, event to event (floatroad_runtime.idas).
+    CasADi's IDAS in one integrator call; the load's coefficients are a piecewise-constant
+    control and IDAS stops at every load event (floatroad_runtime.idas).
 ``newmark``
     average-acceleration Newmark with a sparse LU, event to event: second order, O(N) per step,
     for long roads (floatroad_runtime.newmark).
