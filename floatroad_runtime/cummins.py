@@ -35,9 +35,3 @@ def dynamic_stiffness(model: Model, s: complex) -> np.ndarray:
     r = _radiation(model)
     M = model.M.toarray() + np.asarray(r.a_inf)
     return model.K.toarray() + s * (model.C.toarray() + memory_transfer(model, s)) + s**2 * M
-
-
-def receptance(model: Model, omegas: np.ndarray) -> np.ndarray:
-    """H(omega) = S(i omega)^-1, shape (n_omega, n, n) (dense: the BEM coupling is dense)."""
-    return np.array([np.linalg.inv(dynamic_stiffness(model, 1j * w))
-                     for w in np.atleast_1d(omegas)])

@@ -11,7 +11,9 @@ The steady state is y(t) = Re[y(omega) exp(i omega t)] (10.5) with
     y(omega) = H(omega) F(omega)
 
 Every solve uses the band structure of M, C, K (half-bandwidth 3, :meth:`Model.banded`), so a
-frequency costs O(N) per right-hand side instead of the O(N^3) of FDA.m's ``S^-1``.
+frequency costs O(N) per right-hand side instead of the O(N^3) of FDA.m's ``S^-1``. A road with
+frequency-dependent radiation (Cummins model, BEM) has dense coupling: there S(omega) is
+:func:`floatroad_runtime.cummins.dynamic_stiffness` at s = i omega, solved densely.
 
 Transfers provided (all complex unless said otherwise):
 
@@ -93,10 +95,6 @@ class _Bands:
 
     @classmethod
     def of(cls, model: Model) -> _Bands:
-        if model.radiation is not None:
-            raise InputError("hydro", "frequency-dependent radiation",
-                             "constant coefficients for the banded frequency response; use "
-                             "floatroad_runtime.cummins.receptance for the Cummins model")
         return cls(model.banded(model.M), model.banded(model.C), model.banded(model.K))
 
     def stiffness(self, omega: float | np.ndarray) -> np.ndarray:
@@ -124,6 +122,10 @@ def solve(model: Model, omegas: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     if f.ndim not in (1, 2) or f.shape[0] != model.n_dofs:
         raise InputError("rhs", f.shape, f"first dimension {model.n_dofs} (one entry per DOF)")
     shape = f.shape
+    if model.radiation is not None:
+        from floatroad_runtime.cummins import dynamic_stiffness
+        out = np.array([np.linalg.solve(dynamic_stiffness(model, 1j * w), f) for w in om])
+        return out.reshape((om.size,) + shape)
     f = np.asfortranarray(f.reshape(model.n_dofs, -1))   # LAPACK layout: no copy per call
     bands = _Bands.of(model)
     u = HALF_BANDWIDTH

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from floatroad_runtime import InputError, Model, load_preset, modes
-from floatroad_runtime.cummins import dynamic_stiffness, receptance
+from floatroad_runtime.cummins import dynamic_stiffness
+from floatroad_runtime.frequency import receptance, transfer_curves
 from floatroad_runtime.modal import state_matrix
 from floatroad_runtime.simulate import IdasSettings, ScipySettings, simulate
 from floatroad_runtime.traffic import DESIGN_CAR, Traffic
@@ -73,9 +74,16 @@ def test_receptance_matches_the_state_space_transfer(cummins_model):
                                    atol=1e-12 * np.abs(ref).max())
 
 
-def test_newmark_and_banded_frequency_response_refuse_radiation(cummins_model):
+def test_newmark_refuses_radiation(cummins_model):
     with pytest.raises(InputError):
         simulate(cummins_model, Traffic.single(DESIGN_CAR, 80.0), t_end=1.0, method="newmark")
-    from floatroad_runtime.frequency import transfer_curves
-    with pytest.raises(InputError):
-        transfer_curves(cummins_model, np.array([1.0, 2.0]))
+
+
+def test_transfer_curves_use_the_frequency_dependent_stiffness(cummins_model):
+    """The frequency-response curves of a Cummins road are those of H = S(i omega)^-1."""
+    om = np.array([1.0, 2.0, 4.0])
+    curves = transfer_curves(cummins_model, om)
+    h = np.array([np.linalg.inv(dynamic_stiffness(cummins_model, 1j * w)) for w in om])
+    b = cummins_model.load_matrix(np.array([curves.station])).toarray()[0]
+    np.testing.assert_allclose(curves.point, -om**2 * np.einsum("i,kij,j->k", b, h, b),
+                               rtol=1e-10)
