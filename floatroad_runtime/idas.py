@@ -60,6 +60,23 @@ def load_controls(loads: LoadEvaluator, t_out: np.ndarray, events: np.ndarray) -
     return u[np.searchsorted(bounds, mid) - 1].T
 
 
+def _call(integrator: ca.Function, controls: np.ndarray, nx: int) -> tuple[np.ndarray, dict]:
+    """Run ``integrator`` from rest with the controls (nu, nt): states (nt, nx) and the
+    solver statistics. NumPy buffers
+    are handed to CasADi directly: converting arrays of this size to and from ``DM`` cost more
+    than the integration itself (0.9 s each way for 84 x 50 000)."""
+    buffers, evaluate = integrator.buffer()
+    args = [np.zeros(integrator.nnz_in(i)) for i in range(integrator.n_in())]
+    args[integrator.index_in("u")] = np.ascontiguousarray(controls.T).ravel()
+    res = [np.zeros(integrator.nnz_out(i)) for i in range(integrator.n_out())]
+    for i, a in enumerate(args):
+        buffers.set_arg(i, memoryview(a))
+    for i, r in enumerate(res):
+        buffers.set_res(i, memoryview(r))
+    evaluate()
+    return res[integrator.index_out("xf")].reshape(-1, nx), buffers.stats()
+
+
 def integrate_idas(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray,
                    settings) -> tuple:
     """States on the grid ``t`` and at the ``events`` (see :func:`simulate.simulate`)."""
@@ -68,10 +85,9 @@ def integrate_idas(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np
             **settings.options}
     integrator = ca.integrator("road", "idas", road_ode(model), float(t[0]), t_out, opts)
     ns = 2 * model.n_dofs + model.n_radiation_states
-    res = integrator(x0=np.zeros(ns + 1), u=load_controls(loads, t_out, events))
-    x_out = np.asarray(res["xf"]).T[:, :ns]
+    x_out, stats = _call(integrator, load_controls(loads, t_out, events), ns + 1)
+    x_out = x_out[:, :ns]
     X = np.vstack([np.zeros(ns), x_out[np.searchsorted(t_out, t[1:])]])
     EX = x_out[np.searchsorted(t_out, events)]
-    stats = integrator.stats()
     return X, EX, {"integrator_calls": 1, "steps": int(stats["nsteps"]),
                    "error_test_failures": int(stats["netfails"])}
