@@ -12,7 +12,7 @@ import pytest
 pytest.importorskip("capytaine")
 
 from floatroad_runtime.hydro.bem.model import bem_model, bem_set, per_pontoon_coefficients
-from floatroad_runtime.hydro.bem.radiation_fit import r_squared
+from floatroad_runtime.hydro.bem.radiation_fit import FitSettings, passivity_margin, r_squared
 
 pytestmark = pytest.mark.bem
 
@@ -46,12 +46,18 @@ def test_added_mass_symmetric(model):
 
 
 def test_radiation_fit_is_stable_passive_and_accurate(model):
+    """Stated accuracy FitSettings().r2_target on B(omega) and A(omega) at the BEM frequencies;
+    Re G(i omega) >= 0 on a dense grid and no Hamiltonian crossing."""
     r = model.radiation
+    target = FitSettings().r2_target
     assert np.linalg.eigvals(r.a_r).real.max() < 0.0
-    assert r.passive and r.r2_kernel >= 0.99
+    assert r.passive and not model.fit_info["hamiltonian_crossings"].size
+    margin, _, _ = passivity_margin(r.a_r, r.b_r, r.c_r, r.d_r, np.logspace(-3, 3, 4000))
+    assert margin >= 0.0
     omegas = model.coefficients.omega.values
-    assert r_squared(model.coefficients.damping.values, r.damping(omegas)) >= 0.99
-    assert r_squared(model.coefficients.added_mass.values, r.added_mass(omegas)) >= 0.99
+    assert r_squared(model.coefficients.damping.values, r.damping(omegas)) >= target
+    assert r_squared(model.coefficients.added_mass.values, r.added_mass(omegas)) >= target
+    assert r.r2_kernel >= 0.99
 
 
 def test_warm_cache_reproduces_cold_run_without_solving(model, cache_dir):

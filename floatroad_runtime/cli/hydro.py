@@ -115,6 +115,8 @@ def run_bem(args) -> int:
     r = model.radiation
     summary = {"file": str(path), "road": road.name, "n_omega": int(model.coefficients.omega.size),
                "radiation_order": r.order if r else None,
+               "r2_damping": r.r2_damping if r else None,
+               "r2_added_mass": r.r2_added_mass if r else None,
                "r2_kernel": r.r2_kernel if r else None, "passive": r.passive if r else None}
     print(json.dumps(summary) if args.json else "\n".join(f"{k}: {v}" for k, v in summary.items()))
     return 0

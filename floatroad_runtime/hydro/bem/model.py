@@ -49,7 +49,8 @@ class BemModel:
         ``added_mass`` and ``damping`` with dims (omega, influenced_dof, radiating_dof): row =
         DOF of the force, column = DOF of the motion.
     radiation : RadiationStateSpace or None
-        Cummins model ``x' = A_r x + B_r y'``, memory force ``C_r x + D_r y'``, plus ``A_inf``.
+        Cummins model ``x' = A_r x + B_r y'``, memory force ``C_r x + D_r y'``, plus ``A_inf``;
+        passive by construction (:mod:`.radiation_fit`).
     fit_info : dict
         Fit diagnostics (see :func:`fit_radiation`).
     sweep : RadiationSweep
@@ -78,6 +79,8 @@ class BemModel:
             ds["added_mass_fit"] = (("omega", "influenced_dof", "radiating_dof"),
                                     r.added_mass(ds.omega.values), {"units": UNITS_A})
             ds.attrs.update({"radiation_order": r.order, "radiation_r2_kernel": r.r2_kernel,
+                             "radiation_r2_damping": r.r2_damping,
+                             "radiation_r2_added_mass": r.r2_added_mass,
                              "radiation_passive": int(r.passive),
                              "radiation_min_eig_re": r.min_eig_re,
                              "a_inf_spread": self.fit_info.get("a_inf_spread", np.nan),

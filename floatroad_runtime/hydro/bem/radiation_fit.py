@@ -1,4 +1,4 @@
-"""Frequency-dependent radiation in the time domain: Cummins equation, state-space kernel fit.
+"""Frequency-dependent radiation in the time domain: Cummins equation, passive state-space fit.
 
 Cummins' equation for the structure with DOFs y (model units, n = 2N - 2),
 
@@ -7,21 +7,49 @@ Cummins' equation for the structure with DOFs y (model units, n = 2N - 2),
 with the radiation (retardation) kernel and infinite-frequency added mass (Ogilvie 1964)
 
     K(t)  = (2/pi) int_0^inf B(omega) cos(omega t) domega,
-    A(omega) = A_inf - (1/omega) int_0^inf K(t) sin(omega t) dt.
+    A(omega) = A_inf - (1/omega) int_0^inf K(t) sin(omega t) dt,
 
-The convolution is replaced by a linear state-space system driven by the velocity,
+so that the transfer function of the memory force is G(i omega) = B(omega) + i omega (A(omega) -
+A_inf). The convolution is replaced by a linear state-space system driven by the velocity,
 
     x' = A_r x + B_r y',    mu(t) = C_r x + D_r y'    (mu ~ int K y' dtau, D_r = 0),
 
-so that ``K(t) ~ C_r exp(A_r t) B_r`` and ``C_r (i omega - A_r)^-1 B_r + D_r ~
-B(omega) + i omega (A(omega) - A_inf)``. The realisation is found by the eigensystem realisation
-algorithm (ERA, block Hankel SVD) of the sampled matrix kernel, its poles are made stable, C_r is
-refitted by least squares, and passivity (Re G(i omega) positive semi-definite for all omega) is
-checked on a dense grid and enforced by the smallest perturbation of C_r that removes the
-violations. The order is the smallest that reaches the requested R^2 on the kernel and on
-B(omega). A_inf follows from Ogilvie's relation with the fitted kernel, by least squares over the
-BEM frequencies (the truncated BEM kernel itself does not decay, which spoils the direct
-integral at low frequency).
+with ``G(s) = C_r (s - A_r)^-1 B_r + D_r``. The system is passive (it can only absorb energy from
+the structure) iff Re G(i omega) = (G + G^H)/2 is positive semi-definite for all omega >= 0.
+
+Fit (passive by construction). G is expanded in second-order positive-real terms with symmetric
+positive semi-definite residue matrices,
+
+    G(s) = sum_k R_k phi_k(s),   phi_k(s) = s / (s^2 + 2 zeta_k w_k s + w_k^2),   R_k >= 0,   (1)
+
+    Re phi_k(i omega) = 2 zeta_k w_k omega^2 / |w_k^2 - omega^2 + 2 i zeta_k w_k omega|^2 >= 0,
+
+so Re G(i omega) = sum_k R_k Re phi_k(i omega) >= 0 for every omega, G(0) = 0 (no static force)
+and K(t) = sum_k R_k k_k(t) with K(0) = sum_k R_k finite. The resonances w_k are log-spaced over
+[low_factor omega_min, high_factor omega_max] of the BEM band, zeta_k = damping_factor ln(w_{k+1} /
+w_k) (bumps as wide as their spacing). For a pole set, R_k and A_inf solve the convex problem
+
+    min  sum_j ||B_j - sum_k p_kj R_k||^2 / S_B
+         + weight sum_j ||A_j - A_inf - sum_k q_kj R_k||^2 / S_A     s.t. R_k >= 0,        (2)
+
+p_kj = Re phi_k(i omega_j), q_kj = Im phi_k(i omega_j) / omega_j, S_B, S_A the total sums of
+squares of the BEM B, A (so (2) is (1 - R^2_B) + weight (1 - R^2_A)). All entries share the design
+matrix, so the gradient is H theta - X^T Y with a (K+1) x (K+1) Gram matrix H acting on n x n
+blocks; (2) is solved by accelerated projected gradient (FISTA with adaptive restart), the
+projection onto R_k >= 0 being eigenvalue clipping. The number of poles is the smallest (from
+``min_poles`` in steps of ``pole_step``) whose fit reaches ``r2_target`` on both B(omega) and
+A(omega) at the BEM frequencies. Small eigenvalues of the R_k are then dropped (largest relative
+cut that keeps the target; R_k stays PSD, so passivity is kept) and each rank-one term
+l u u^T phi_k(s) is realised by two states,
+
+    A_k = [[0, w_k], [-w_k, -2 zeta_k w_k]],  B_k = [[0], [sqrt(l) u^T]],  C_k = B_k^T,        (3)
+
+which gives C_k (s - A_k)^-1 B_k = l u u^T phi_k(s), a stable block (Re poles = -zeta_k w_k) and the
+positive-real lemma certificate P = I: A_r + A_r^T <= 0, C_r = B_r^T.
+
+Checks that can fail (for any state space): the smallest eigenvalue of Re G(i omega) on a dense
+log grid (:func:`passivity_margin`) and the Hamiltonian test (:func:`hamiltonian_crossings`),
+which finds every frequency where an eigenvalue of Re G(i omega) crosses -eps.
 """
 
 from __future__ import annotations
@@ -38,35 +66,55 @@ LOG = logging.getLogger(__name__)
 
 @dataclass(frozen=True)
 class FitSettings:
-    """Settings of the kernel fit.
+    """Settings of the passive radiation fit (module docstring, eqs 1-3).
 
     Attributes
     ----------
     r2_target : float
         Smallest accepted coefficient of determination, over all entries, of both the fitted
-        kernel K(t) on [0, t_max] and the fitted damping B(omega) on the BEM frequencies.
-    dt : float, s
-        Kernel sampling step.
-    t_max : float, s
-        Kernel duration used for the fit (should stay below pi / d_omega of the BEM grid).
-    max_order : int
-        Largest state dimension tried.
+        damping B(omega) and added mass A(omega) at the BEM frequencies; sets the number of poles
+        and the rank truncation.
+    min_poles, max_poles, pole_step : int
+        Pole counts tried: min_poles, min_poles + pole_step, ... <= max_poles.
+    low_factor, high_factor : float
+        Resonances w_k span [low_factor omega_min, high_factor omega_max] (log-spaced).
+    damping_factor : float
+        zeta_k = damping_factor ln(w_{k+1} / w_k).
+    added_mass_weight : float
+        Weight of the A(omega) residual in the least-squares problem (2).
+    iterations : int
+        Largest number of FISTA iterations per pole set.
+    tolerance : float
+        FISTA stops when the objective (2) changes by less than this over 50 iterations.
+    dt, t_max : float, s
+        Sampling of the kernel K(t) on [0, t_max] for the reported kernel R^2.
     tail_power : float or None
-        Exponent of the high-frequency tail of B(omega) used for the kernel beyond the last BEM
-        frequency (None: hard truncation). See :func:`retardation_kernel`.
+        Exponent of the high-frequency tail of B(omega) used for the BEM kernel beyond the last
+        BEM frequency (None: hard truncation). See :func:`retardation_kernel`.
     tail_extent : float
         The tail runs up to ``tail_extent`` times the last BEM frequency.
     passivity_grid : int
         Number of log-spaced frequencies of the passivity check, 1e-3 .. 1e3 rad/s.
+    hamiltonian_eps : float
+        The Hamiltonian test detects eigenvalues of Re G(i omega) below -hamiltonian_eps max|B|.
     """
 
     r2_target: float = 0.99
+    min_poles: int = 4
+    max_poles: int = 40
+    pole_step: int = 2
+    low_factor: float = 0.4
+    high_factor: float = 1.5
+    damping_factor: float = 0.7
+    added_mass_weight: float = 1.0
+    iterations: int = 5000
+    tolerance: float = 1e-7
     dt: float = 0.1
     t_max: float = 10.0
-    max_order: int = 120
     tail_power: float | None = 3.0
     tail_extent: float = 3.0
     passivity_grid: int = 2000
+    hamiltonian_eps: float = 1e-6
 
 
 @dataclass(frozen=True)
@@ -84,8 +132,10 @@ class RadiationStateSpace:
         Infinite-frequency added mass.
     r2_kernel : float
         R^2 of the fitted kernel against the BEM kernel on ``[0, t_max]``.
+    r2_damping, r2_added_mass : float
+        R^2 of the fitted B(omega), A(omega) at the BEM frequencies.
     passive : bool
-        Re G(i omega) >= 0 on the check grid after enforcement.
+        Re G(i omega) >= 0 on the check grid and no Hamiltonian crossing.
     min_eig_re : float
         Smallest eigenvalue of the Hermitian part of G(i omega) over the check grid.
     """
@@ -96,6 +146,8 @@ class RadiationStateSpace:
     d_r: np.ndarray
     a_inf: np.ndarray
     r2_kernel: float
+    r2_damping: float
+    r2_added_mass: float
     passive: bool
     min_eig_re: float
 
@@ -118,7 +170,7 @@ class RadiationStateSpace:
 
     def kernel(self, times) -> np.ndarray:
         """K(t) = C_r exp(A_r t) B_r, shape (len(times), n, n)."""
-        return np.array([self.c_r @ sla.expm(self.a_r * t) @ self.b_r for t in times])
+        return _kernel(self.a_r, self.b_r, self.c_r, times)
 
 
 def _freq_resp(a, b, c, d, omegas) -> np.ndarray:
@@ -129,6 +181,15 @@ def _freq_resp(a, b, c, d, omegas) -> np.ndarray:
     return np.einsum("ik,wk,kj->wij", cv, 1.0 / (1j * w[:, None] - lam[None, :]), vb) + d
 
 
+def _kernel(a, b, c, times) -> np.ndarray:
+    """C exp(A t) B by the eigen-decomposition of A."""
+    lam, v = np.linalg.eig(a)
+    vb = np.linalg.solve(v, b)
+    cv = c @ v
+    e = np.exp(np.outer(np.asarray(times, dtype=float), lam))
+    return np.einsum("ik,tk,kj->tij", cv, e, vb).real
+
+
 def _pchip_with_origin(omegas: np.ndarray, values: np.ndarray) -> PchipInterpolator:
     """Interpolant of values (K, n, n) in omega, with the value 0 at omega = 0 added."""
     w = np.concatenate([[0.0], omegas])
@@ -136,93 +197,44 @@ def _pchip_with_origin(omegas: np.ndarray, values: np.ndarray) -> PchipInterpola
     return PchipInterpolator(w, v, axis=0)
 
 
+def extended_damping(omegas, damping, grid, tail_power: float | None = None,
+                     tail_extent: float = 3.0) -> np.ndarray:
+    """B(omega) on ``grid`` from its values on the BEM frequencies ``omegas``.
+
+    Monotone (PCHIP) interpolation with B(0) = 0 up to the last BEM frequency omega_max; above it
+    0 (``tail_power=None``) or the power-law tail ``B(omega_max) (omega_max / omega)^tail_power``
+    up to ``tail_extent * omega_max`` and 0 beyond.
+    """
+    omegas = np.asarray(omegas, dtype=float)
+    damping = np.asarray(damping)
+    grid = np.asarray(grid, dtype=float)
+    out = np.zeros((grid.size,) + damping.shape[1:])
+    inside = grid <= omegas[-1]
+    out[inside] = _pchip_with_origin(omegas, damping)(grid[inside])
+    if tail_power is not None:
+        tail = ~inside & (grid <= tail_extent * omegas[-1])
+        out[tail] = ((omegas[-1] / grid[tail]) ** tail_power)[:, None, None] * damping[-1]
+    return out
+
+
 def retardation_kernel(omegas, damping, times, d_omega: float = 0.005,
                        tail_power: float | None = None, tail_extent: float = 3.0) -> np.ndarray:
-    """K(t) from B(omega) given on the BEM frequencies.
+    """K(t) = (2/pi) int B(omega) cos(omega t) domega from B(omega) on the BEM frequencies.
 
-    B is interpolated monotonically (PCHIP) with B(0) = 0 and integrated by the trapezoidal rule
-    on a fine grid of step ``d_omega``. Above the last BEM frequency omega_max the integral is
-    truncated (``tail_power=None``) or continued up to ``tail_extent * omega_max`` with the
-    power-law tail ``B(omega_max) (omega_max / omega)^tail_power``, which removes most of the
-    Gibbs ripple of a hard truncation.
+    B is continued by :func:`extended_damping` (the power-law tail removes most of the Gibbs
+    ripple of a hard truncation) and integrated by the trapezoidal rule on a grid of step
+    ``d_omega`` up to omega_max (``tail_power=None``) or ``tail_extent * omega_max``.
     """
     omegas = np.asarray(omegas, dtype=float)
     top = omegas[-1] * (tail_extent if tail_power is not None else 1.0)
     n_fine = int(np.ceil(top / d_omega)) + 1
     fine = np.linspace(0.0, top, n_fine)
     step = fine[1] - fine[0]
-    inside = fine <= omegas[-1]
-    b_fine = np.empty((fine.size,) + np.shape(damping)[1:])
-    b_fine[inside] = _pchip_with_origin(omegas, np.asarray(damping))(fine[inside])
-    if tail_power is not None:
-        ratio = (omegas[-1] / fine[~inside]) ** tail_power
-        b_fine[~inside] = ratio[:, None, None] * np.asarray(damping)[-1]
+    b_fine = extended_damping(omegas, damping, fine, tail_power, tail_extent)
     weights = np.full(fine.size, step)
     weights[0] = weights[-1] = 0.5 * step
     cos = np.cos(np.outer(np.asarray(times, dtype=float), fine)) * weights
     return (2.0 / np.pi) * np.einsum("tw,wij->tij", cos, b_fine)
-
-
-def _hankel_svd(h: np.ndarray, rows: int):
-    """SVD of the block Hankel matrix of Markov parameters h[k] = K(k dt), and its shift."""
-    cols = h.shape[0] - rows - 1
-    h0 = np.block([[h[i + j] for j in range(cols)] for i in range(rows)])
-    h1 = np.block([[h[i + j + 1] for j in range(cols)] for i in range(rows)])
-    u, s, vt = np.linalg.svd(h0, full_matrices=False)
-    return u, s, vt, h1
-
-
-def _era(svd, order: int, p: int, m: int):
-    """ERA realisation of the given order: h[k] ~ c_d a_d^k b_d."""
-    u, s, vt, h1 = svd
-    u, s, vt = u[:, :order], s[:order], vt[:order]
-    s_half = np.sqrt(s)
-    a_d = (u.T @ h1 @ vt.T) / np.outer(s_half, s_half)
-    b_d = (s_half[:, None] * vt)[:, :m]
-    c_d = (u * s_half)[:p, :]
-    return a_d, b_d, c_d
-
-
-def _to_continuous(a_d: np.ndarray, dt: float) -> np.ndarray:
-    """Continuous A with exp(A dt) ~ a_d, poles forced into the open left half-plane."""
-    lam, v = np.linalg.eig(a_d)
-    s = np.empty_like(lam)
-    for k, val in enumerate(lam):
-        if abs(val.imag) < 1e-12 and val.real < 0.0:
-            val = complex(abs(val.real), 0.0)  # no real continuous equivalent: keep the decay
-        s[k] = np.log(val) / dt
-    unstable = s.real >= -1e-6
-    s[unstable] = -np.abs(s[unstable].real) - 1e-3 + 1j * s[unstable].imag
-    a_c = (v * s) @ np.linalg.inv(v)
-    return np.real_if_close(a_c, tol=1e6).real
-
-
-def _refit_c(a_c: np.ndarray, b_c: np.ndarray, h: np.ndarray, dt: float) -> np.ndarray:
-    """Least-squares C with C exp(A t_k) B ~ h[k]."""
-    step = sla.expm(a_c * dt)
-    phi, blocks = b_c.copy(), []
-    for _ in range(h.shape[0]):
-        blocks.append(phi)
-        phi = step @ phi
-    design = np.concatenate(blocks, axis=1)          # (n_x, m K)
-    target = np.concatenate(list(h), axis=1)         # (p, m K)
-    c_t, *_ = np.linalg.lstsq(design.T, target.T, rcond=None)
-    return c_t.T
-
-
-def _kernel_of(a_c, b_c, c_c, n_samples: int, dt: float) -> np.ndarray:
-    step = sla.expm(a_c * dt)
-    phi, out = b_c.copy(), []
-    for _ in range(n_samples):
-        out.append(c_c @ phi)
-        phi = step @ phi
-    return np.array(out)
-
-
-def _scores(a, b, c, d, kernel, damping, omegas, dt) -> tuple[float, float]:
-    """R^2 of the fitted kernel and of the fitted B(omega)."""
-    r2 = r_squared(kernel, _kernel_of(a, b, c, kernel.shape[0], dt))
-    return r2, r_squared(damping, _freq_resp(a, b, c, d, omegas).real)
 
 
 def r_squared(reference: np.ndarray, fitted: np.ndarray) -> float:
@@ -240,44 +252,155 @@ def passivity_margin(a, b, c, d, omegas) -> tuple[float, np.ndarray, np.ndarray]
     return float(lam[:, 0].min()), lam[:, 0], vec[:, :, 0]
 
 
-def enforce_passivity(a, b, c, d, omegas, scale: float, iterations: int = 30) -> np.ndarray:
-    """Smallest-norm perturbation of C that makes Re G(i omega) >= 0 on ``omegas``.
 
-    Each pass linearises the smallest eigenvalue at the violating frequencies,
-    ``v^H Re(dC R v) >= -lambda + eps`` with ``R = (i omega - A)^-1 B``, and takes the
-    minimum-Frobenius-norm dC meeting those constraints with equality.
+def hamiltonian_crossings(a, b, c, d, eps: float, tol: float = 1e-8) -> np.ndarray:
+    """Frequencies (rad/s, >= 0) where an eigenvalue of Re G(i omega) equals -eps.
+
+    With R = D + D^T + 2 eps I > 0, the Popov function G(s) + G(-s)^T + 2 eps I has the zeros
+    ``eig(M)``, M = [[A - B R^-1 C, -B R^-1 B^T], [C^T R^-1 C, -A^T + C^T R^-1 B^T]]; its purely
+    imaginary eigenvalues i omega are exactly the frequencies where G + G^H + 2 eps I is singular
+    (Grivet-Talocia & Gustavsen 2016, ch. 9). As Re G(i omega) -> (D + D^T)/2 >= 0 for large omega,
+    an empty result means min eig Re G(i omega) > -eps at every frequency; ``tol`` is the
+    relative size of Re lambda below which an eigenvalue counts as imaginary.
     """
-    c = c.copy()
-    eps = 1e-6 * scale
-    lam_a, v_a = np.linalg.eig(a)
-    v_b = np.linalg.solve(v_a, b)
-    for _ in range(iterations):
-        _, lam, vec = passivity_margin(a, b, c, d, omegas)
-        bad = np.nonzero(lam < 0.0)[0]
-        if bad.size == 0:
-            return c
-        # keep the worst violation of each run of consecutive bad frequencies
-        runs = np.split(bad, np.nonzero(np.diff(bad) > 1)[0] + 1)
-        picks = [run[np.argmin(lam[run])] for run in runs]
-        rows, rhs = [], []
-        for k in picks:
-            r = v_a @ (v_b / (1j * omegas[k] - lam_a)[:, None])   # (n_x, n) = (i w - A)^-1 B
-            v = vec[k]
-            rows.append(np.real(np.outer(np.conj(v), r @ v)).ravel())
-            rhs.append(-lam[k] + eps)
-        g_mat, rhs = np.array(rows), np.array(rhs)
-        delta = g_mat.T @ np.linalg.lstsq(g_mat @ g_mat.T, rhs, rcond=None)[0]
-        c = c + delta.reshape(c.shape)
-    return c
+    n = d.shape[0]
+    r_inv = np.linalg.inv(d + d.T + 2.0 * eps * np.eye(n))
+    m = np.block([[a - b @ r_inv @ c, -b @ r_inv @ b.T],
+                  [c.T @ r_inv @ c, -a.T + c.T @ r_inv @ b.T]])
+    lam = np.linalg.eigvals(m)
+    scale = max(float(np.abs(lam).max()), 1.0)
+    imag = np.abs(lam.real) <= tol * np.maximum(np.abs(lam), scale * 1e-6)
+    return np.unique(np.round(np.abs(lam[imag].imag), 10))
+
+
+def pole_set(omegas, n_poles: int, settings: FitSettings) -> tuple[np.ndarray, np.ndarray]:
+    """Resonances w_k (log-spaced over the widened BEM band) and relative dampings zeta_k."""
+    w = np.geomspace(settings.low_factor * omegas[0], settings.high_factor * omegas[-1], n_poles)
+    zeta = np.full(n_poles, settings.damping_factor * np.log(w[1] / w[0]))
+    return w, zeta
+
+
+def basis(resonances, zetas, omegas) -> np.ndarray:
+    """phi_k(i omega) = i omega / (w_k^2 - omega^2 + 2 i zeta_k w_k omega), shape (K, n_omega)."""
+    s = 1j * np.asarray(omegas, dtype=float)[None, :]
+    w = np.asarray(resonances)[:, None]
+    return s / (s * s + 2.0 * np.asarray(zetas)[:, None] * w * s + w * w)
+
+
+def _psd_part(blocks: np.ndarray) -> np.ndarray:
+    """Projection of symmetric blocks (K, n, n) onto the PSD cone (negative eigenvalues -> 0)."""
+    lam, u = np.linalg.eigh(blocks)
+    return np.einsum("kab,kb,kcb->kac", u, np.maximum(lam, 0.0), u)
+
+
+def fit_residues(b_grid, b_values, omegas, added_mass, resonances, zetas,
+                 settings: FitSettings) -> tuple[np.ndarray, np.ndarray]:
+    """PSD residues R_k and A_inf solving problem (2) for the given poles (FISTA, restart).
+
+    B(omega) is fitted to ``b_values`` on ``b_grid`` (the BEM frequencies and the continuation of
+    :func:`extended_damping`), A(omega) to ``added_mass`` on the BEM frequencies ``omegas``.
+    Returns ``(R, A_inf)`` with R of shape (K, n, n).
+    """
+    phi_b = basis(resonances, zetas, b_grid).real
+    phi_a = basis(resonances, zetas, omegas).imag / omegas
+    k_poles = phi_b.shape[0]
+    n_b, n_a = phi_b.shape[1], phi_a.shape[1]
+    w_b = 1.0 / np.sqrt(np.sum((b_values - b_values.mean()) ** 2))
+    w_a = np.sqrt(settings.added_mass_weight / np.sum((added_mass - added_mass.mean()) ** 2))
+    x = np.zeros((n_b + n_a, k_poles + 1))
+    x[:n_b, :k_poles] = w_b * phi_b.T
+    x[n_b:, :k_poles] = w_a * phi_a.T
+    x[n_b:, k_poles] = w_a
+    scale = 1.0 / np.linalg.norm(x, axis=0)   # Jacobi scaling; keeps the PSD cone
+    x = x * scale
+    y = np.concatenate([w_b * b_values, w_a * added_mass])
+    gram = x.T @ x
+    rhs = np.einsum("jk,jab->kab", x, y)
+    y2 = float(np.sum(y * y))
+    step = 1.0 / np.linalg.eigvalsh(gram)[-1]
+
+    def project(theta):
+        out = theta.copy()
+        out[:k_poles] = _psd_part(theta[:k_poles])
+        return out
+
+    def objective(theta):
+        h = np.einsum("kl,lab->kab", gram, theta)
+        return float(np.sum(theta * (h - 2.0 * rhs))) + y2
+
+    theta = np.zeros((k_poles + 1,) + added_mass.shape[1:])
+    theta[k_poles] = added_mass.mean(axis=0) / scale[k_poles]
+    z, t, last = theta.copy(), 1.0, objective(theta)
+    for it in range(1, settings.iterations + 1):
+        new = project(z - step * (np.einsum("kl,lab->kab", gram, z) - rhs))
+        t_new = 0.5 * (1.0 + np.sqrt(1.0 + 4.0 * t * t))
+        if np.sum((z - new) * (new - theta)) > 0.0:   # adaptive restart (O'Donoghue, Candes)
+            t_new, z = 1.0, new
+        else:
+            z = new + (t - 1.0) / t_new * (new - theta)
+        theta, t = new, t_new
+        if it % 50 == 0:
+            value = objective(theta)
+            if last - value <= settings.tolerance * max(value, 1e-300):
+                break
+            last = value
+    theta = theta * scale[:, None, None]
+    return theta[:k_poles], theta[k_poles]
+
+
+def _fitted(resonances, zetas, residues, a_inf, omegas):
+    """B(omega) and A(omega) of eq (1) at ``omegas``."""
+    phi = basis(resonances, zetas, omegas)
+    b = np.einsum("kj,kab->jab", phi.real, residues)
+    a = a_inf + np.einsum("kj,kab->jab", phi.imag / omegas, residues)
+    return b, a
+
+
+def _truncate(residues, cut: float) -> np.ndarray:
+    """Residues with eigenvalues below ``cut`` times the largest one set to zero."""
+    lam, u = np.linalg.eigh(residues)
+    lam = np.where(lam > cut * lam.max(), lam, 0.0)
+    return np.einsum("kab,kb,kcb->kac", u, lam, u)
+
+
+def realise(resonances, zetas, residues) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(A_r, B_r, C_r) of eq (3): two states per positive eigenvalue of each R_k."""
+    blocks, rows = [], []
+    for w, zeta, r in zip(resonances, zetas, residues, strict=True):
+        lam, u = np.linalg.eigh(r)
+        for value, vec in zip(lam, u.T, strict=True):
+            if value <= 0.0:
+                continue
+            blocks.append(np.array([[0.0, w], [-w, -2.0 * zeta * w]]))
+            rows.append(np.vstack([np.zeros_like(vec), np.sqrt(value) * vec]))
+    n = residues.shape[1]
+    if not blocks:
+        return np.zeros((0, 0)), np.zeros((0, n)), np.zeros((n, 0))
+    a_r = sla.block_diag(*blocks)
+    b_r = np.vstack(rows)
+    return a_r, b_r, b_r.T.copy()
+
+
+def term_kernels(resonances, zetas, times) -> np.ndarray:
+    """k_k(t), the impulse response of phi_k (eq 1): K(t) = sum_k R_k k_k(t); shape (K, T)."""
+    one = np.array([[0.0], [1.0]])
+    return np.array([_kernel(np.array([[0.0, w], [-w, -2.0 * z * w]]), one, one.T, times)[:, 0, 0]
+                     for w, z in zip(resonances, zetas, strict=True)])
 
 
 def fit_radiation(omegas, added_mass, damping, settings: FitSettings | None = None
                   ) -> tuple[RadiationStateSpace, dict]:
-    """Fit the Cummins radiation model to BEM coefficients in the model's DOFs.
+    """Fit the passive Cummins radiation model (eqs 1-3) to BEM coefficients in model DOFs.
+
+    The pole count is the smallest whose fit reaches ``settings.r2_target`` on B(omega) and
+    A(omega) at the BEM frequencies and on the kernel K(t) of :func:`retardation_kernel`
+    (B is fitted on the BEM frequencies plus, at the BEM spacing, the continuation of
+    :func:`extended_damping` between 0 and ``tail_extent * omega_max``, which pins the
+    extrapolation the kernel depends on).
 
     Parameters
     ----------
-    omegas : (K,) array, rad/s, increasing and uniformly fine enough for ``settings.t_max``
+    omegas : (K,) array, rad/s, increasing
     added_mass, damping : (K, n, n) arrays
     settings : FitSettings, optional
 
@@ -285,67 +408,72 @@ def fit_radiation(omegas, added_mass, damping, settings: FitSettings | None = No
     -------
     RadiationStateSpace
     dict
-        Diagnostics: ``a_inf_spread`` (max over omega of ||A(omega) - Im G/omega - A_inf|| /
-        ||A_inf||), ``orders_tried`` (order -> (R^2 kernel, R^2 B(omega))), ``passivity_fixed``,
-        ``times`` and ``kernel`` (the BEM kernel that was fitted).
+        Diagnostics: ``poles_tried`` (pole count -> (R^2 B, R^2 A, R^2 K)), ``resonances``,
+        ``zetas``, ``ranks`` (kept rank of each R_k), ``cut`` (relative eigenvalue cut),
+        ``a_inf_spread`` (max over omega of ||A(omega) - Im G/omega - A_inf|| / ||A_inf||),
+        ``hamiltonian_crossings`` (rad/s), ``times`` and ``kernel`` (the BEM kernel).
     """
     settings = settings or FitSettings()
     omegas = np.asarray(omegas, dtype=float)
     damping = 0.5 * (np.asarray(damping) + np.swapaxes(damping, 1, 2))
     added_mass = 0.5 * (np.asarray(added_mass) + np.swapaxes(added_mass, 1, 2))
+    target = settings.r2_target
     n_samples = int(round(settings.t_max / settings.dt)) + 1
     times = settings.dt * np.arange(n_samples)
     kernel = retardation_kernel(omegas, damping, times, tail_power=settings.tail_power,
                                 tail_extent=settings.tail_extent)
-    n = kernel.shape[1]
-    rows = (n_samples - 1) // 2
-    svd = _hankel_svd(kernel, rows)
-    sv = svd[1]
-    check = np.logspace(-3, 3, settings.passivity_grid)
-    scale = float(np.abs(damping).max())
-    tried: dict[int, float] = {}
+    spacing = float(np.min(np.diff(omegas))) if omegas.size > 1 else float(omegas[0])
+    top = omegas[-1] * (settings.tail_extent if settings.tail_power is not None else 1.0)
+    b_grid = np.union1d(omegas, np.arange(spacing, top + 0.5 * spacing, spacing))
+    b_values = extended_damping(omegas, damping, b_grid, settings.tail_power,
+                                settings.tail_extent)
+
+    def scores(poles, residues, a_inf):
+        b_fit, a_fit = _fitted(*poles, residues, a_inf, omegas)
+        k_fit = np.einsum("kt,kab->tab", term_kernels(*poles, times), residues)
+        return (r_squared(damping, b_fit), r_squared(added_mass, a_fit),
+                r_squared(kernel, k_fit))
+
+    tried: dict[int, tuple[float, float, float]] = {}
     best = None
-    order = 2
-    while order <= min(settings.max_order, sv.size):
-        a_d, b_d, _ = _era(svd, order, n, n)
-        a_c = _to_continuous(a_d, settings.dt)
-        b_c = b_d
-        c_c = _refit_c(a_c, b_c, kernel, settings.dt)
-        d_c = np.zeros((n, n))
-        margin, fixed = -np.inf, False
-        r2, r2_b = _scores(a_c, b_c, c_c, d_c, kernel, damping, omegas, settings.dt)
-        if min(r2, r2_b) >= settings.r2_target:   # passivity work only for candidate orders
-            margin, _, _ = passivity_margin(a_c, b_c, c_c, d_c, check)
-            fixed = margin < 0.0
-            if fixed:
-                c_c = enforce_passivity(a_c, b_c, c_c, d_c, check, scale)
-                margin, _, _ = passivity_margin(a_c, b_c, c_c, d_c, check)
-                r2, r2_b = _scores(a_c, b_c, c_c, d_c, kernel, damping, omegas, settings.dt)
-        tried[order] = (r2, r2_b)
-        LOG.info("radiation fit: order %d, R^2 kernel %.5f, B(omega) %.5f, passivity margin %.3g",
-                 order, r2, r2_b, margin)
-        best = (a_c, b_c, c_c, d_c, r2, margin, fixed)
-        if min(r2, r2_b) >= settings.r2_target and margin >= -1e-9 * scale:
+    for n_poles in range(max(settings.min_poles, 2), settings.max_poles + 1, settings.pole_step):
+        poles = pole_set(omegas, n_poles, settings)
+        residues, a_inf = fit_residues(b_grid, b_values, omegas, added_mass, *poles, settings)
+        tried[n_poles] = scores(poles, residues, a_inf)
+        LOG.info("radiation fit: %d poles, R^2 B(omega) %.5f, A(omega) %.5f, K(t) %.5f", n_poles,
+                 *tried[n_poles])
+        best = (poles, residues)
+        if min(tried[n_poles]) >= target:
             break
-        order += max(1, n // 4) if order >= n else 2
     if best is None:
-        raise ValueError("no kernel samples to fit")
-    if not np.isfinite(best[5]):   # no order met the target: still check and enforce passivity
-        a_c, b_c, c_c, d_c = best[:4]
-        c_c = enforce_passivity(a_c, b_c, c_c, d_c, check, scale)
-        margin, _, _ = passivity_margin(a_c, b_c, c_c, d_c, check)
-        r2, _ = _scores(a_c, b_c, c_c, d_c, kernel, damping, omegas, settings.dt)
-        best = (a_c, b_c, c_c, d_c, r2, margin, True)
-    a_c, b_c, c_c, d_c, r2, margin, fixed = best
-    # A_inf: least squares of A(omega) = A_inf + Im G(i omega) / omega over the BEM band
-    g_fit = _freq_resp(a_c, b_c, c_c, d_c, omegas)
-    per_omega = added_mass - g_fit.imag / omegas[:, None, None]
-    a_inf = per_omega.mean(axis=0)
+        raise ValueError("max_poles is below min_poles: no pole set to fit")
+    poles, full = best
+    floor = min(target, *tried[len(poles[0])])
+    if floor < target:
+        LOG.warning("radiation fit reached %d poles with R^2 B %.4f, A %.4f, K %.4f < %.4f",
+                    len(poles[0]), *tried[len(poles[0])], target)
+    for cut in 10.0 ** -np.arange(1.0, 12.5, 0.25):
+        residues = _truncate(full, cut)
+        # A_inf: least squares of A(omega) = A_inf + Im G / omega for the kept residues
+        a_inf = (added_mass - _fitted(*poles, residues, 0.0, omegas)[1]).mean(axis=0)
+        r2_b, r2_a, r2_k = scores(poles, residues, a_inf)
+        if min(r2_b, r2_a, r2_k) >= floor:
+            break
+    a_r, b_r, c_r = realise(*poles, residues)
+    d_r = np.zeros_like(a_inf)
+    r2_kernel = r_squared(kernel, _kernel(a_r, b_r, c_r, times))
+    scale = float(np.abs(damping).max())
+    margin, _, _ = passivity_margin(a_r, b_r, c_r, d_r,
+                                    np.logspace(-3, 3, settings.passivity_grid))
+    crossings = hamiltonian_crossings(a_r, b_r, c_r, d_r, settings.hamiltonian_eps * scale)
+    per_omega = added_mass - _fitted(*poles, residues, 0.0, omegas)[1]
     spread = float(max(np.linalg.norm(p - a_inf) for p in per_omega) / np.linalg.norm(a_inf))
-    if r2 < settings.r2_target:
-        LOG.warning("radiation fit reached order %d with R^2 %.4f < %.4f", a_c.shape[0], r2,
-                    settings.r2_target)
-    model = RadiationStateSpace(a_c, b_c, c_c, d_c, a_inf, r2, bool(margin >= -1e-9 * scale),
-                                margin)
-    return model, {"a_inf_spread": spread, "orders_tried": tried, "passivity_fixed": fixed,
-                   "times": times, "kernel": kernel}
+    ranks = [int(r) for r in np.sum(np.linalg.eigvalsh(residues) > 0.0, axis=1)]
+    LOG.info("radiation fit: %d poles, %d states, R^2 B %.5f, A %.5f, K(t) %.5f, passivity "
+             "margin %.3g, %d Hamiltonian crossings", len(poles[0]), a_r.shape[0], r2_b, r2_a,
+             r2_kernel, margin, crossings.size)
+    model = RadiationStateSpace(a_r, b_r, c_r, d_r, a_inf, r2_kernel, r2_b, r2_a,
+                                bool(margin >= 0.0 and crossings.size == 0), margin)
+    return model, {"poles_tried": tried, "resonances": poles[0], "zetas": poles[1],
+                   "ranks": ranks, "cut": float(cut), "a_inf_spread": spread,
+                   "hamiltonian_crossings": crossings, "times": times, "kernel": kernel}
