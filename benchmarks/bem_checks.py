@@ -127,8 +127,8 @@ def _reduced(sweep, geometry):
 def fit(args) -> None:
     t0 = time.perf_counter()
     model = bem_model(P["lengths"], P["width"], P["height"], P["density"], P["depth"],
-                      panel_size=args.panel, cache_dir=args.cache_dir,
-                      fit_settings=FitSettings(max_order=args.max_order))
+                      panel_size=args.panel, cache_dir=args.cache_dir, progress=False,
+                      fit_settings=FitSettings(max_poles=args.max_poles))
     seconds = time.perf_counter() - t0
     r = model.radiation
     ds = model.coefficients
@@ -136,15 +136,23 @@ def fit(args) -> None:
     b_fit, a_fit = r.damping(om), r.added_mass(om)
     diag_b = np.abs(np.diagonal(b_fit - ds.damping.values, axis1=1, axis2=2)).max(axis=0) / \
         np.abs(np.diagonal(ds.damping.values, axis1=1, axis2=2)).max(axis=0)
-    _json("fit", {"order": r.order, "r2_kernel": r.r2_kernel,
+    b_bem = 0.5 * (ds.damping.values + np.swapaxes(ds.damping.values, 1, 2))
+    info = model.fit_info
+    _json("fit", {"states": r.order, "poles": len(info["resonances"]),
+                  "resonances": info["resonances"], "zetas": info["zetas"],
+                  "ranks": info["ranks"], "cut": info["cut"],
+                  "r2_target": FitSettings().r2_target, "r2_kernel": r.r2_kernel,
                   "r2_damping": r_squared(ds.damping.values, b_fit),
                   "r2_added_mass": r_squared(ds.added_mass.values, a_fit),
                   "passive": r.passive, "min_eig_re": r.min_eig_re,
-                  "passivity_fixed": model.fit_info["passivity_fixed"],
-                  "a_inf_spread": model.fit_info["a_inf_spread"],
+                  "max_abs_b": float(np.abs(ds.damping.values).max()),
+                  "bem_min_eig_b": np.linalg.eigvalsh(b_bem)[:, 0],
+                  "hamiltonian_crossings": info["hamiltonian_crossings"],
+                  "a_inf_min_eig": float(np.linalg.eigvalsh(r.a_inf)[0]),
+                  "a_inf_spread": info["a_inf_spread"],
                   "max_pole_real": float(np.linalg.eigvals(r.a_r).real.max()),
                   "diag_b_max_err_rel_peak": diag_b, "seconds_total": seconds,
-                  "orders_tried": {str(k): v for k, v in model.fit_info["orders_tried"].items()}})
+                  "poles_tried": {str(k): v for k, v in info["poles_tried"].items()}})
     if args.write:
         from floatroad_runtime.hydro.bem.io import save_bem_model
 
@@ -157,7 +165,7 @@ def main(argv=None) -> int:
                         choices=["convergence", "haskind", "strip", "coupling", "fit"])
     parser.add_argument("--panel", type=float, default=MeshSettings().panel_size)
     parser.add_argument("--cache-dir", type=Path, default=None)
-    parser.add_argument("--max-order", type=int, default=FitSettings().max_order)
+    parser.add_argument("--max-poles", type=int, default=FitSettings().max_poles)
     parser.add_argument("--write", type=Path, default=None, help="fit: also write bem.nc here")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
