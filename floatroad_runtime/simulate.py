@@ -269,21 +269,22 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         np.add.at(Ur, pk, carried[:, real].real)
         np.add.at(Uc, pk, carried[:, ~real])
     # the uniform-grid recurrence z_{k+1} = e^{lam dt} z_k + U_k as a linear filter per mode
-    Zr = np.zeros((t.size, nr))
-    Zc = np.zeros((t.size, nc), dtype=complex)
+    # Z = [real modes | Re complex | Im complex], contiguous: one GEMM to physical coordinates
+    Z = np.zeros((t.size, nr + 2 * nc))
     for j, m in enumerate(np.flatnonzero(real)):
-        Zr[1:, j] = ss.lfilter([1.0], [1.0, -pole[m].real], Ur[:, j])
+        Z[1:, j] = ss.lfilter([1.0], [1.0, -pole[m].real], Ur[:, j])
     for j, m in enumerate(np.flatnonzero(~real)):
-        Zc[1:, j] = ss.lfilter([1.0], [1.0, -pole[m]], Uc[:, j])
+        z = ss.lfilter([1.0], [1.0, -pole[m]], Uc[:, j])
+        Z[1:, nr + j], Z[1:, nr + nc + j] = z.real, z.imag
     Vw = V * weight
-    Vr, Vc = Vw[:, real].real, Vw[:, ~real]
-    X = Zr @ Vr.T + Zc.real @ Vc.real.T - Zc.imag @ Vc.imag.T
+    Vc = Vw[:, ~real]
+    X = Z @ np.hstack([Vw[:, real].real, Vc.real, -Vc.imag]).T
     # states at the events: from the preceding grid point through the pieces up to the event
     EX = np.zeros((events.size, V.shape[0]))
     if events.size:
         k = np.clip(ev_step, 0, t.size - 2)
         Zk = np.zeros((k.size, lam.size), dtype=complex)
-        Zk[:, real], Zk[:, ~real] = Zr[k], Zc[k]
+        Zk[:, real], Zk[:, ~real] = Z[k, :nr], Z[k, nr:nr + nc] + 1j * Z[k, nr + nc:]
         ez = Zk * np.exp(lam[None, :] * (events - t[k])[:, None])
         for e_i, te in enumerate(events):
             sel = np.flatnonzero((pk == k[e_i]) & (pb <= te + 1e-15))
