@@ -30,13 +30,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as sl
-import scipy.signal as ss
 import scipy.sparse as sps
 from scipy.integrate import solve_ivp
 from threadpoolctl import threadpool_limits
 
 from floatroad_runtime.errors import InputError
 from floatroad_runtime.loads import LoadEvaluator
+from floatroad_runtime.modal_recursion import modal_recurrence
 from floatroad_runtime.model import Model
 from floatroad_runtime.traffic import Traffic
 
@@ -269,13 +269,8 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         np.add.at(Ur, pk, carried[:, real].real)
         np.add.at(Uc, pk, carried[:, ~real])
     # the uniform-grid recurrence z_{k+1} = e^{lam dt} z_k + U_k as a linear filter per mode
-    # Z = [real modes | Re complex | Im complex], contiguous: one GEMM to physical coordinates
-    Z = np.zeros((t.size, nr + 2 * nc))
-    for j, m in enumerate(np.flatnonzero(real)):
-        Z[1:, j] = ss.lfilter([1.0], [1.0, -pole[m].real], Ur[:, j])
-    for j, m in enumerate(np.flatnonzero(~real)):
-        z = ss.lfilter([1.0], [1.0, -pole[m]], Uc[:, j])
-        Z[1:, nr + j], Z[1:, nr + nc + j] = z.real, z.imag
+    # Z = [real modes | Re complex | Im complex]: one GEMM to physical coordinates
+    Z = modal_recurrence(pole[real].real, pole[~real], Ur, Uc)
     Vw = V * weight
     Vc = Vw[:, ~real]
     X = Z @ np.hstack([Vw[:, real].real, Vc.real, -Vc.imag]).T
@@ -286,10 +281,12 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         Zk = np.zeros((k.size, lam.size), dtype=complex)
         Zk[:, real], Zk[:, ~real] = Z[k, :nr], Z[k, nr:nr + nc] + 1j * Z[k, nr + nc:]
         ez = Zk * np.exp(lam[None, :] * (events - t[k])[:, None])
-        for e_i, te in enumerate(events):
-            sel = np.flatnonzero((pk == k[e_i]) & (pb <= te + 1e-15))
-            ez[e_i] += (piece_contrib[sel] * np.exp(lam[None, :] * (te - pb[sel])[:, None])
-                        ).sum(0)
+        # pieces are in time order: those of event e's step up to the event are pk[lo:hi]
+        lo = np.searchsorted(pk, k, side="left")
+        hi = np.maximum(np.searchsorted(pb, events + 1e-15, side="right"), lo)
+        ei = np.repeat(np.arange(events.size), hi - lo)
+        pi = lo[ei] + np.arange(ei.size) - np.repeat(np.cumsum(hi - lo) - (hi - lo), hi - lo)
+        np.add.at(ez, ei, piece_contrib[pi] * np.exp(lam[None, :] * (events[ei] - pb[pi])[:, None]))
         EX = ez.real @ Vw.real.T - ez.imag @ Vw.imag.T
     stats = {"modes": int(lam.size), "split_steps": int(dirty.size)}
     return X, EX, stats
