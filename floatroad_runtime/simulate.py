@@ -36,7 +36,6 @@ from threadpoolctl import threadpool_limits
 
 from floatroad_runtime.errors import InputError
 from floatroad_runtime.loads import LoadEvaluator
-from floatroad_runtime.modal_recursion import modal_recurrence
 from floatroad_runtime.model import Model
 from floatroad_runtime.traffic import Traffic
 
@@ -270,6 +269,7 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         np.add.at(Uc, pk, carried[:, ~real])
     # the uniform-grid recurrence z_{k+1} = e^{lam dt} z_k + U_k as a linear filter per mode
     # Z = [real modes | Re complex | Im complex]: one GEMM to physical coordinates
+    from floatroad_runtime.modal_recursion import modal_recurrence   # numba: import on use
     Z = modal_recurrence(pole[real].real, pole[~real], Ur, Uc)
     Vw = V * weight
     Vc = Vw[:, ~real]
