@@ -267,9 +267,9 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         Uc[dirty] = 0.0
         np.add.at(Ur, pk, carried[:, real].real)
         np.add.at(Uc, pk, carried[:, ~real])
-    # the uniform-grid recurrence z_{k+1} = e^{lam dt} z_k + U_k as a linear filter per mode
+    # the uniform-grid recurrence z_{k+1} = e^{lam dt} z_k + U_k (numba, imported on use);
     # Z = [real modes | Re complex | Im complex]: one GEMM to physical coordinates
-    from floatroad_runtime.modal_recursion import modal_recurrence   # numba: import on use
+    from floatroad_runtime.modal_recursion import modal_recurrence
     Z = modal_recurrence(pole[real].real, pole[~real], Ur, Uc)
     Vw = V * weight
     Vc = Vw[:, ~real]
