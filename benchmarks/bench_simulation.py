@@ -1,6 +1,6 @@
 """Simulation benchmarks (issue 3): each method side by side in one process, median of repeats.
 
-Run: python benchmarks/bench_simulation.py [--repeats 5] [--quick]
+Run: python benchmarks/bench_simulation.py [--repeats 5] [--quick | --skip-large]
 Prints a Markdown table (copied into docs/performance.md) with the median wall time, the ratio
 to scipy Radau at the thesis' tolerances, and the error of each method against ``exact``.
 """
@@ -8,6 +8,7 @@ to scipy Radau at the thesis' tolerances, and the error of each method against `
 from __future__ import annotations
 
 import argparse
+import resource
 import statistics
 import time
 
@@ -54,6 +55,7 @@ def main(argv=None):
     p.add_argument("--skip-large", action="store_true", help="skip the N = 1000 case")
     args = p.parse_args(argv)
     repeats = 1 if args.quick else args.repeats
+    large = [] if args.quick or args.skip_large else large_case(max(repeats, 3))
     final = Model(load_preset("thesis-final").road)
     radau3 = {"method": "scipy", "settings": ScipySettings("Radau", rtol=1e-3, atol=1e-6)}
     methods = {
@@ -71,14 +73,28 @@ def main(argv=None):
     for row in case("N=20 platoon 74.8 m, 120 km/h, 30 s, 0.6 ms", final, platoon, 30.0, 6e-4,
                     methods, repeats):
         print(row, flush=True)
-    if not (args.quick or args.skip_large):
-        data = preset_data("thesis-reference")
-        data["road"]["n_pontoons"] = 1000
-        big = Model(parse_config(data).road)
-        t_big, res = _time(lambda: simulate(big, single, dt=1e-3, method="newmark"), 1)
-        print(f"| N=1000 (3.5 km), 1 car 120 km/h, 1 ms, {res.t.size} steps | newmark (sparse LU)"
-              f" | {t_big:.1f} s | - | - |")
+    for row in large:
+        print(row, flush=True)
 
 
-if __name__ == "__main__":
-    main()
+def large_case(repeats):
+    """N = 1000, newmark: the first call of the process (numba compile or load from its disk
+    cache, first touch of the 5 GB output), the median of ``repeats`` further calls, and the
+    peak RSS. Run first, so that the first call and the peak are this case's."""
+    from floatroad_runtime import newmark
+
+    data = preset_data("thesis-reference")
+    data["road"]["n_pontoons"] = 1000
+    big = Model(parse_config(data).road)
+    single = Traffic.single(DESIGN_CAR, 120.0)
+    times = []
+    for _ in range(repeats + 1):
+        t0 = time.perf_counter()
+        steps = simulate(big, single, dt=1e-3, method="newmark").t.size   # result dropped
+        times.append(time.perf_counter() - t0)
+    source = "kernel from disk cache" if newmark._run.stats.cache_hits else "kernel compiled"
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20
+    return [f"| N=1000 (3.5 km), 1 car 120 km/h, 1 ms ({steps} steps) | newmark, first call "
+            f"({source}) | {times[0]:.1f} s | - | - |",
+            f"| | newmark, median of {repeats} | {statistics.median(times[1:]):.1f} s | - | - |",
+            f"| | peak RSS | {peak:.1f} GB | - | - |"]

@@ -116,15 +116,27 @@ class LoadEvaluator:
         x = np.where(ax.directions[axle] > 0, s, total - s)
         return rows, axle, x
 
-    def linear_pieces(self, start: np.ndarray, end: np.ndarray
-                      ) -> tuple[np.ndarray, np.ndarray]:
+    @cached_property
+    def basis_sparse(self) -> sps.csr_matrix:
+        """:attr:`basis` as a sparse matrix (one or two nonzeros per row)."""
+        return sps.csr_matrix(self.basis)
+
+    def linear_pieces_sparse(self, start: np.ndarray, end: np.ndarray
+                             ) -> tuple[sps.csr_matrix, sps.csr_matrix]:
         """(F(start+), dF/dt) on intervals (start, end) without an event inside, where F is
-        linear: evaluated at the quarter points, never at the jumps. Shapes (k, n_dofs)."""
+        linear: evaluated at the quarter points, never at the jumps. Sparse, (k, n_dofs)."""
         start, end = np.atleast_1d(start), np.atleast_1d(end)
         h = end - start
-        q1, q3 = self(start + h / 4), self(start + 3 * h / 4)
-        slope = 2 * (q3 - q1) / h[:, None]
-        return q1 - slope * (h / 4)[:, None], slope
+        q1 = self.weights(start + h / 4) @ self.basis_sparse
+        q3 = self.weights(start + 3 * h / 4) @ self.basis_sparse
+        slope = sps.diags(2 / h) @ (q3 - q1)
+        return (q1 - sps.diags(h / 4) @ slope).tocsr(), slope.tocsr()
+
+    def linear_pieces(self, start: np.ndarray, end: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`linear_pieces_sparse` as dense arrays."""
+        f0, slope = self.linear_pieces_sparse(start, end)
+        return f0.toarray(), slope.toarray()
 
     def __call__(self, t: np.ndarray) -> np.ndarray:
         """F at times t, shape (len(t), n_dofs)."""

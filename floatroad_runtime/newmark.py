@@ -1,63 +1,200 @@
-"""Newmark average-acceleration (trapezoidal) stepping with a sparse LU: O(N) per step for long
-roads, where the modal ``exact`` method (dense eigen-decomposition) does not scale.
+"""Newmark average-acceleration (trapezoidal) stepping, compiled with numba: O(N) time and memory
+per step for long roads, where the modal ``exact`` method (dense eigen-decomposition) does not
+scale.
 
-    (K + 2/h C + 4/h^2 M) y_{n+1} = F_{n+1} + M (4/h^2 y_n + 4/h v_n + a_n) + C (2/h y_n + v_n)
+    S(h) y_{n+1} = F_{n+1} + M (4/h^2 y_n + 4/h v_n + a_n) + C (2/h y_n + v_n),
+    S(h) = K + 2/h C + 4/h^2 M,
+    v_{n+1} = 2/h (y_{n+1} - y_n) - v_n,  a_{n+1} = 4/h^2 (y_{n+1} - y_n) - 4/h v_n - a_n.
 
-Unconditionally stable and second-order accurate; grid steps touching a load event are split at
-the event (with their own factorization), so no step crosses a load jump.
+Unconditionally stable and second-order accurate; a_{n+1} satisfies M a + C v + K y = F_{n+1}
+(eq 9.11) to round-off. M is diagonal and C, K are symmetric with half-bandwidth P = 3 (DOFs
+pontoon by pontoon), so S(h) (symmetric positive definite) is factored as a banded
+S = L D L^T: once for the grid step and, in the kernel, afresh for each step split at a load
+event (no step crosses a load jump). At every interval start a is reset from eq 9.11 with the
+new load; so are the output accelerations after split steps and at grid points on an event.
+
+The kernel is cached on disk (``cache=True``: ``NUMBA_CACHE_DIR``, else next to this file, else
+the user cache directory); where none is writable it is compiled once per process instead.
 """
 
 from __future__ import annotations
 
-from functools import lru_cache
-
+import numba
 import numpy as np
 import scipy.sparse as sps
-from scipy.sparse.linalg import splu
 
 from floatroad_runtime.loads import LoadEvaluator
+from floatroad_runtime.model import HALF_BANDWIDTH as P
 from floatroad_runtime.model import Model
 
 
-def integrate_newmark(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray):
-    """States on the grid ``t`` and at ``events`` (see :func:`simulate.simulate`)."""
-    M, C, K = model.M.tocsc(), model.C.tocsc(), model.K.tocsc()
-    n = model.n_dofs
-    m_diag = model.M.diagonal()
+def _jit(fn):
+    """``numba.njit(cache=True)``; without the disk cache where no cache location is writable
+    (numba then refuses to decorate)."""
+    try:
+        return numba.njit(cache=True)(fn)
+    except RuntimeError:
+        return numba.njit(fn)
 
-    @lru_cache(maxsize=64)
-    def factor(h: float):
-        return splu(sps.csc_matrix(K + (2 / h) * C + (4 / h**2) * M))
 
-    def step(y, v, a, h, f_next):
-        rhs = f_next + M @ (4 / h**2 * y + 4 / h * v + a) + C @ (2 / h * y + v)
-        y1 = factor(h).solve(rhs)
-        v1 = 2 / h * (y1 - y) - v
-        a1 = 4 / h**2 * (y1 - y) - 4 / h * v - a
-        return y1, v1, a1
+def padded_band(model: Model, A: sps.spmatrix) -> np.ndarray:
+    """Lower band of the symmetric ``A`` with P leading zero columns: B[d, P + j] = A[j + d, j]
+    for d = 0..P (zero outside the matrix), so the sweeps need no boundary cases."""
+    B = np.zeros((P + 1, P + model.n_dofs))
+    B[:, P:] = model.banded(A)[P:]
+    return B
 
+
+@_jit
+def band_ldl(B):
+    """In place: the :func:`padded_band` B of a symmetric positive definite A becomes
+    A = L D L^T: B[d, P + j] = L[j + d, j] for d >= 1 and B[0, P + j] = 1/D_j (banded LDL^T,
+    O(n P^2); SPD needs no pivoting). Raises ValueError if A is not positive definite."""
+    n = B.shape[1] - P
+    for j in range(n):
+        for i in range(j, min(n, j + P + 1)):
+            s = B[i - j, P + j]
+            for k in range(max(0, i - P), j):
+                s -= B[i - k, P + k] * B[j - k, P + k] * B[0, P + k]
+            B[i - j, P + j] = s
+        if not B[0, P + j] > 0.0:
+            raise ValueError("newmark: K + 2/h C + 4/h^2 M is not positive definite")
+        for i in range(j + 1, min(n, j + P + 1)):
+            B[i - j, P + j] /= B[0, P + j]
+    for j in range(n):
+        B[0, P + j] = 1.0 / B[0, P + j]
+
+
+@_jit
+def band_solve(B, b):
+    """In place: b <- A^-1 b for A = L D L^T from :func:`band_ldl`. The last P unknowns of each
+    sweep are carried in registers (the sweeps are latency-bound)."""
+    n = b.size
+    z1 = z2 = z3 = 0.0
+    for j in range(n):
+        c = P + j
+        z = b[j] - B[3, c - 3] * z3 - B[2, c - 2] * z2 - B[1, c - 1] * z1
+        b[j] = z * B[0, c]
+        z3, z2, z1 = z2, z1, z
+    z1 = z2 = z3 = 0.0
+    for j in range(n - 1, -1, -1):
+        c = P + j
+        z = b[j] - B[3, c] * z3 - B[2, c] * z2 - B[1, c] * z1
+        b[j] = z
+        z3, z2, z1 = z2, z1, z
+
+
+@_jit
+def _band_mul(B, x, c):
+    """Row j = c - P of A x for the :func:`padded_band` B and x padded by P zeros on both
+    ends."""
+    return (B[0, c] * x[c] + B[1, c - 1] * x[c - 1] + B[1, c] * x[c + 1]
+            + B[2, c - 2] * x[c - 2] + B[2, c] * x[c + 2]
+            + B[3, c - 3] * x[c - 3] + B[3, c] * x[c + 3])
+
+
+@_jit
+def _acceleration(m, Cb, Kb, y, v, f, row, out):
+    """out = M^-1 (F - C v - K y) (eq 9.11); y, v padded; F = row ``row`` of the CSR f."""
+    n = m.size
+    for j in range(n):
+        out[j] = 0.0
+    ptr, idx, val = f
+    for q in range(ptr[row], ptr[row + 1]):
+        out[idx[q]] += val[q]
+    for j in range(n):
+        out[j] = (out[j] - _band_mul(Cb, v, P + j) - _band_mul(Kb, y, P + j)) / m[j]
+
+
+@_jit
+def _run(m, Cb, Kb, L_dt, dt, h, f_end, f_start, f_grid, node_grid, node_event,
+         Y, V, A, EY, EV):
+    """Newmark over the nodes (grid points and events, sorted; step h[j - 1] ends at node j).
+    CSR loads: f_end row j - 1 is F at node j from the left; f_start row k is F at the start
+    of interval k (row 0 at t = 0, row e + 1 after event e); f_grid row g is F at grid point g
+    as output."""
+    n = m.size
+    y = np.zeros(n + 2 * P)     # y, v and w padded by P zeros on both ends
+    v = np.zeros(n + 2 * P)
+    w = np.zeros(n + 2 * P)
+    a = np.zeros(n)
+    rhs = np.empty(n)
+    L_h = np.empty_like(L_dt)
+    ptr, idx, val = f_end
+    for j in range(node_grid.size):
+        if j > 0:
+            hj = h[j - 1]
+            c2, c4, c44 = 2.0 / hj, 4.0 / hj, 4.0 / hj ** 2
+            L = L_dt
+            if hj != dt:
+                L_h[:] = Kb + c2 * Cb
+                L_h[0, P:] += c44 * m
+                band_ldl(L_h)
+                L = L_h
+            for i in range(P, P + n):
+                w[i] = c2 * y[i] + v[i]
+            rhs[:] = 0.0
+            for q in range(ptr[j - 1], ptr[j]):
+                rhs[idx[q]] += val[q]
+            for i in range(n):
+                c = P + i
+                rhs[i] += m[i] * (c44 * y[c] + c4 * v[c] + a[i]) + _band_mul(Cb, w, c)
+            band_solve(L, rhs)
+            for i in range(n):
+                c = P + i
+                dy = rhs[i] - y[c]
+                a[i] = c44 * dy - c4 * v[c] - a[i]
+                v[c] = c2 * dy - v[c]
+                y[c] = rhs[i]
+        e = node_event[j]
+        if e >= 0:
+            EY[e] = y[P:P + n]
+            EV[e] = v[P:P + n]
+        if j == 0 or e >= 0:
+            _acceleration(m, Cb, Kb, y, v, f_start, e + 1, a)
+        g = node_grid[j]
+        if g >= 0:
+            Y[g] = y[P:P + n]
+            V[g] = v[P:P + n]
+            if j == 0 or e >= 0 or h[j - 1] != dt:
+                _acceleration(m, Cb, Kb, y, v, f_grid, g, A[g])
+            else:
+                A[g] = a
+
+
+def _csr(F: sps.spmatrix) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    F = sps.csr_matrix(F)
+    return F.indptr.astype(np.int64), F.indices.astype(np.int64), F.data.astype(float)
+
+
+def integrate_newmark(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray,
+                      S: sps.csr_matrix):
+    """(y, v, a) on the grid ``t``, (y, v) at ``events`` and stats (see
+    :func:`simulate.simulate`); ``S`` are the load weights at the grid points for the output
+    accelerations."""
+    m = model.M.diagonal()
+    if (model.M - sps.diags(m)).count_nonzero():
+        raise ValueError("newmark needs a diagonal mass matrix")
+    Cb, Kb = padded_band(model, model.C), padded_band(model, model.K)
     dt = float(t[1] - t[0])
-    bounds = np.concatenate(([t[0]], events, [t[-1]]))
-    Y = np.zeros((t.size, n))
-    V = np.zeros((t.size, n))
-    EY = np.zeros((events.size, n))
-    EV = np.zeros((events.size, n))
-    y = np.zeros(n)
-    v = np.zeros(n)
-    for k in range(bounds.size - 1):
-        lo, hi = bounds[k], bounds[k + 1]
-        (f_lo,), (slope,) = loads.linear_pieces(lo, hi)
-        a = (f_lo - C @ v - K @ y) / m_diag
-        first = int(np.searchsorted(t, lo, side="right"))
-        last = int(np.searchsorted(t, hi, side="right")) - 1
-        times = np.concatenate(([lo], t[first:last + 1], [hi] if t[last] < hi else []))
-        for j in range(1, times.size):
-            h = float(times[j] - times[j - 1])
-            h_key = dt if abs(h - dt) < 1e-12 * dt else h
-            y, v, a = step(y, v, a, h_key, f_lo + slope * (times[j] - lo))
-            g = first + j - 1
-            if g <= last:
-                Y[g], V[g] = y, v
-        if k < events.size:
-            EY[k], EV[k] = y, v
-    return Y, V, EY, EV, {"factorizations": factor.cache_info().currsize}
+    L_dt = Kb + (2 / dt) * Cb
+    L_dt[0, P:] += (4 / dt**2) * m
+    band_ldl(L_dt)
+    # nodes: grid points and events; the load is linear on each interval between events
+    nodes = np.union1d(t, events)
+    node_grid = np.full(nodes.size, -1, dtype=np.int64)
+    node_grid[np.searchsorted(nodes, t)] = np.arange(t.size)
+    node_event = np.full(nodes.size, -1, dtype=np.int64)
+    node_event[np.searchsorted(nodes, events)] = np.arange(events.size)
+    # a step between neighbouring grid points is dt (not the round-off of t[g] - t[g - 1])
+    h = np.where((node_grid[:-1] >= 0) & (node_grid[1:] >= 0), dt, np.diff(nodes))
+    bounds = np.concatenate(([t[0]], events))
+    F0, slope = loads.linear_pieces_sparse(bounds, np.append(events, t[-1]))
+    piece = np.searchsorted(events, nodes[:-1], side="right")
+    f_end = F0[piece] + sps.diags(nodes[1:] - bounds[piece]) @ slope[piece]
+    n = model.n_dofs
+    Y, V, A = (np.empty((t.size, n)) for _ in range(3))
+    EY, EV = np.empty((events.size, n)), np.empty((events.size, n))
+    _run(m, Cb, Kb, L_dt, dt, h, _csr(f_end), _csr(F0), _csr(S @ loads.basis_sparse),
+         node_grid, node_event, Y, V, A, EY, EV)
+    return Y, V, A, EY, EV, {"split_steps": int(np.count_nonzero(h != dt))}

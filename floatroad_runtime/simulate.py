@@ -16,8 +16,8 @@ across an event.
 ``idas``
     CasADi's IDAS on the generated model's residual, event to event (floatroad_runtime.idas).
 ``newmark``
-    average-acceleration Newmark with a sparse LU, event to event: second order, O(N) per step,
-    for long roads (floatroad_runtime.newmark).
+    average-acceleration Newmark, event to event, compiled (numba) with a banded Cholesky of the
+    effective stiffness: second order, O(N) per step, for long roads (floatroad_runtime.newmark).
 
 Accelerations always come from the equation of motion (eq 9.11), never from differencing.
 """
@@ -172,7 +172,7 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
     xr = ex_r = None
     if method == "newmark":
         from floatroad_runtime.newmark import integrate_newmark
-        y, v, ey, ev, stats = integrate_newmark(model, loads, t, events)
+        y, v, a, ey, ev, stats = integrate_newmark(model, loads, t, events, S)
     else:
         if method == "exact":
             # the modal products are tall and thin (steps x modes): one BLAS thread is 2-3x
@@ -186,7 +186,7 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
             X, EX, stats = integrate_idas(model, loads, t, events, settings or IdasSettings())
         y, v, xr = X[:, :n], X[:, n:2 * n], X[:, 2 * n:]
         ey, ev, ex_r = EX[:, :n], EX[:, n:2 * n], EX[:, 2 * n:]
-    a = _accelerations(model, S @ loads.basis, y, v, xr)
+        a = _accelerations(model, S @ loads.basis, y, v, xr)
     am, ap = _event_accelerations(model, loads, events, ey, ev, ex_r)
     return SimulationResult(model, traffic, method, t, y, v, a, events, ey, ev, am, ap,
                             thesis_literal, stats)
