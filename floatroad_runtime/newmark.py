@@ -107,6 +107,16 @@ def _acceleration(m, Cb, Kb, y, v, f, row, out):
 
 
 @_jit
+def effective_stiffness(Kb, Cb, m, h, out):
+    """out = S(h) = K + 2/h C + 4/h^2 M in :func:`padded_band` storage (M = diag(m))."""
+    for d in range(P + 1):
+        for c in range(out.shape[1]):
+            out[d, c] = Kb[d, c] + 2.0 / h * Cb[d, c]
+    for i in range(m.size):
+        out[0, P + i] += 4.0 / h ** 2 * m[i]
+
+
+@_jit
 def _run(m, Cb, Kb, L_dt, dt, h, f_end, f_start, f_grid, node_grid, node_event,
          Y, V, A, EY, EV):
     """Newmark over the nodes (grid points and events, sorted; step h[j - 1] ends at node j).
@@ -127,13 +137,13 @@ def _run(m, Cb, Kb, L_dt, dt, h, f_end, f_start, f_grid, node_grid, node_event,
             c2, c4, c44 = 2.0 / hj, 4.0 / hj, 4.0 / hj ** 2
             L = L_dt
             if hj != dt:
-                L_h[:] = Kb + c2 * Cb
-                L_h[0, P:] += c44 * m
+                effective_stiffness(Kb, Cb, m, hj, L_h)
                 band_ldl(L_h)
                 L = L_h
             for i in range(P, P + n):
                 w[i] = c2 * y[i] + v[i]
-            rhs[:] = 0.0
+            for i in range(n):
+                rhs[i] = 0.0
             for q in range(ptr[j - 1], ptr[j]):
                 rhs[idx[q]] += val[q]
             for i in range(n):
@@ -148,18 +158,21 @@ def _run(m, Cb, Kb, L_dt, dt, h, f_end, f_start, f_grid, node_grid, node_event,
                 y[c] = rhs[i]
         e = node_event[j]
         if e >= 0:
-            EY[e] = y[P:P + n]
-            EV[e] = v[P:P + n]
+            for i in range(n):
+                EY[e, i] = y[P + i]
+                EV[e, i] = v[P + i]
         if j == 0 or e >= 0:
             _acceleration(m, Cb, Kb, y, v, f_start, e + 1, a)
         g = node_grid[j]
         if g >= 0:
-            Y[g] = y[P:P + n]
-            V[g] = v[P:P + n]
+            for i in range(n):
+                Y[g, i] = y[P + i]
+                V[g, i] = v[P + i]
             if j == 0 or e >= 0 or h[j - 1] != dt:
                 _acceleration(m, Cb, Kb, y, v, f_grid, g, A[g])
             else:
-                A[g] = a
+                for i in range(n):
+                    A[g, i] = a[i]
 
 
 def _csr(F: sps.spmatrix) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -177,8 +190,8 @@ def integrate_newmark(model: Model, loads: LoadEvaluator, t: np.ndarray, events:
         raise ValueError("newmark needs a diagonal mass matrix")
     Cb, Kb = padded_band(model, model.C), padded_band(model, model.K)
     dt = float(t[1] - t[0])
-    L_dt = Kb + (2 / dt) * Cb
-    L_dt[0, P:] += (4 / dt**2) * m
+    L_dt = np.empty_like(Kb)
+    effective_stiffness(Kb, Cb, m, dt, L_dt)
     band_ldl(L_dt)
     # nodes: grid points and events; the load is linear on each interval between events
     nodes = np.union1d(t, events)
