@@ -98,3 +98,7 @@ def large_case(repeats):
             f"({source}) | {times[0]:.1f} s | - | - |",
             f"| | newmark, median of {repeats} | {statistics.median(times[1:]):.1f} s | - | - |",
             f"| | peak RSS | {peak:.1f} GB | - | - |"]
+
+
+if __name__ == "__main__":
+    main()

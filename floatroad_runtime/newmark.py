@@ -8,16 +8,19 @@ scale.
 
 Unconditionally stable and second-order accurate; a_{n+1} satisfies M a + C v + K y = F_{n+1}
 (eq 9.11) to round-off. M is diagonal and C, K are symmetric with half-bandwidth P = 3 (DOFs
-pontoon by pontoon), so S(h) (symmetric positive definite) is factored as a banded
-S = L D L^T: once for the grid step and, in the kernel, afresh for each step split at a load
-event (no step crosses a load jump). At every interval start a is reset from eq 9.11 with the
-new load; so are the output accelerations after split steps and at grid points on an event.
+pontoon by pontoon; the sweeps below are written out for P = 3), so S(h), symmetric positive
+definite, is factored as a banded S = L D L^T: once for the grid step and, in the kernel, afresh
+for each step split at a load event (no step crosses a load jump). At every interval start a is
+reset from eq 9.11 with the new load; so are the output accelerations after split steps and at
+grid points on an event.
 
 The kernel is cached on disk (``cache=True``: ``NUMBA_CACHE_DIR``, else next to this file, else
 the user cache directory); where none is writable it is compiled once per process instead.
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 import numba
 import numpy as np
@@ -28,7 +31,7 @@ from floatroad_runtime.model import HALF_BANDWIDTH as P
 from floatroad_runtime.model import Model
 
 
-def _jit(fn):
+def _jit(fn: Callable) -> Callable:
     """``numba.njit(cache=True)``; without the disk cache where no cache location is writable
     (numba then refuses to decorate)."""
     try:
@@ -46,7 +49,7 @@ def padded_band(model: Model, A: sps.spmatrix) -> np.ndarray:
 
 
 @_jit
-def band_ldl(B):
+def band_ldl(B: np.ndarray) -> None:
     """In place: the :func:`padded_band` B of a symmetric positive definite A becomes
     A = L D L^T: B[d, P + j] = L[j + d, j] for d >= 1 and B[0, P + j] = 1/D_j (banded LDL^T,
     O(n P^2); SPD needs no pivoting). Raises ValueError if A is not positive definite."""
@@ -66,7 +69,7 @@ def band_ldl(B):
 
 
 @_jit
-def band_solve(B, b):
+def band_solve(B: np.ndarray, b: np.ndarray) -> None:
     """In place: b <- A^-1 b for A = L D L^T from :func:`band_ldl`. The last P unknowns of each
     sweep are carried in registers (the sweeps are latency-bound)."""
     n = b.size
@@ -85,7 +88,7 @@ def band_solve(B, b):
 
 
 @_jit
-def _band_mul(B, x, c):
+def _band_mul(B: np.ndarray, x: np.ndarray, c: int) -> float:
     """Row j = c - P of A x for the :func:`padded_band` B and x padded by P zeros on both
     ends."""
     return (B[0, c] * x[c] + B[1, c - 1] * x[c - 1] + B[1, c] * x[c + 1]
@@ -94,7 +97,8 @@ def _band_mul(B, x, c):
 
 
 @_jit
-def _acceleration(m, Cb, Kb, y, v, f, row, out):
+def _acceleration(m: np.ndarray, Cb: np.ndarray, Kb: np.ndarray, y: np.ndarray, v: np.ndarray,
+                  f: tuple, row: int, out: np.ndarray) -> None:
     """out = M^-1 (F - C v - K y) (eq 9.11); y, v padded; F = row ``row`` of the CSR f."""
     n = m.size
     for j in range(n):
@@ -107,7 +111,8 @@ def _acceleration(m, Cb, Kb, y, v, f, row, out):
 
 
 @_jit
-def effective_stiffness(Kb, Cb, m, h, out):
+def effective_stiffness(Kb: np.ndarray, Cb: np.ndarray, m: np.ndarray, h: float,
+                        out: np.ndarray) -> None:
     """out = S(h) = K + 2/h C + 4/h^2 M in :func:`padded_band` storage (M = diag(m))."""
     for d in range(P + 1):
         for c in range(out.shape[1]):
@@ -117,8 +122,10 @@ def effective_stiffness(Kb, Cb, m, h, out):
 
 
 @_jit
-def _run(m, Cb, Kb, L_dt, dt, h, f_end, f_start, f_grid, node_grid, node_event,
-         Y, V, A, EY, EV):
+def _run(m: np.ndarray, Cb: np.ndarray, Kb: np.ndarray, L_dt: np.ndarray, dt: float,
+         h: np.ndarray, f_end: tuple, f_start: tuple, f_grid: tuple, node_grid: np.ndarray,
+         node_event: np.ndarray, Y: np.ndarray, V: np.ndarray, A: np.ndarray, EY: np.ndarray,
+         EV: np.ndarray) -> None:
     """Newmark over the nodes (grid points and events, sorted; step h[j - 1] ends at node j).
     CSR loads: f_end row j - 1 is F at node j from the left; f_start row k is F at the start
     of interval k (row 0 at t = 0, row e + 1 after event e); f_grid row g is F at grid point g
@@ -181,7 +188,7 @@ def _csr(F: sps.spmatrix) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def integrate_newmark(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray,
-                      S: sps.csr_matrix):
+                      S: sps.csr_matrix) -> tuple[np.ndarray, ...]:
     """(y, v, a) on the grid ``t``, (y, v) at ``events`` and stats (see
     :func:`simulate.simulate`); ``S`` are the load weights at the grid points for the output
     accelerations."""
