@@ -19,7 +19,8 @@ across an event.
     average-acceleration Newmark, event to event, compiled (numba) with a banded Cholesky of the
     effective stiffness: second order, O(N) per step, for long roads (floatroad_runtime.newmark).
 
-Accelerations always come from the equation of motion (eq 9.11), never from differencing.
+Accelerations always come from the equation of motion (eq 9.11), never from differencing of
+y or v (newmark's a_{n+1} satisfies eq 9.11 with F_{n+1} to round-off).
 """
 
 from __future__ import annotations
