@@ -7,11 +7,12 @@ one ``scipy.signal.lfilter`` per mode.
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
+from floatroad_runtime.jit import njit_cached
 
-@numba.njit(cache=True)
+
+@njit_cached
 def _advance(pole_r, pole_c, u_r, u_c, out):   # pragma: no cover - compiled
     n_steps, n_r, n_c = u_r.shape[0], pole_r.size, pole_c.size
     z_r = np.zeros(n_r)

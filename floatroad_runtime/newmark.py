@@ -20,24 +20,13 @@ the user cache directory); where none is writable it is compiled once per proces
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
-import numba
 import numpy as np
 import scipy.sparse as sps
 
+from floatroad_runtime.jit import njit_cached
 from floatroad_runtime.loads import LoadEvaluator
 from floatroad_runtime.model import HALF_BANDWIDTH as P
 from floatroad_runtime.model import Model
-
-
-def _jit(fn: Callable) -> Callable:
-    """``numba.njit(cache=True)``; without the disk cache where no cache location is writable
-    (numba then refuses to decorate)."""
-    try:
-        return numba.njit(cache=True)(fn)
-    except RuntimeError:
-        return numba.njit(fn)
 
 
 def padded_band(model: Model, A: sps.spmatrix) -> np.ndarray:
@@ -48,7 +37,7 @@ def padded_band(model: Model, A: sps.spmatrix) -> np.ndarray:
     return B
 
 
-@_jit
+@njit_cached
 def band_ldl(B: np.ndarray) -> None:
     """In place: the :func:`padded_band` B of a symmetric positive definite A becomes
     A = L D L^T: B[d, P + j] = L[j + d, j] for d >= 1 and B[0, P + j] = 1/D_j (banded LDL^T,
@@ -68,7 +57,7 @@ def band_ldl(B: np.ndarray) -> None:
         B[0, P + j] = 1.0 / B[0, P + j]
 
 
-@_jit
+@njit_cached
 def band_solve(B: np.ndarray, b: np.ndarray) -> None:
     """In place: b <- A^-1 b for A = L D L^T from :func:`band_ldl`. The last P unknowns of each
     sweep are carried in registers (the sweeps are latency-bound)."""
@@ -87,7 +76,7 @@ def band_solve(B: np.ndarray, b: np.ndarray) -> None:
         z3, z2, z1 = z2, z1, z
 
 
-@_jit
+@njit_cached
 def _band_mul(B: np.ndarray, x: np.ndarray, c: int) -> float:
     """Row j = c - P of A x for the :func:`padded_band` B and x padded by P zeros on both
     ends."""
@@ -96,7 +85,7 @@ def _band_mul(B: np.ndarray, x: np.ndarray, c: int) -> float:
             + B[3, c - 3] * x[c - 3] + B[3, c] * x[c + 3])
 
 
-@_jit
+@njit_cached
 def _acceleration(m: np.ndarray, Cb: np.ndarray, Kb: np.ndarray, y: np.ndarray, v: np.ndarray,
                   f: tuple, row: int, out: np.ndarray) -> None:
     """out = M^-1 (F - C v - K y) (eq 9.11); y, v padded; F = row ``row`` of the CSR f."""
@@ -110,7 +99,7 @@ def _acceleration(m: np.ndarray, Cb: np.ndarray, Kb: np.ndarray, y: np.ndarray, 
         out[j] = (out[j] - _band_mul(Cb, v, P + j) - _band_mul(Kb, y, P + j)) / m[j]
 
 
-@_jit
+@njit_cached
 def effective_stiffness(Kb: np.ndarray, Cb: np.ndarray, m: np.ndarray, h: float,
                         out: np.ndarray) -> None:
     """out = S(h) = K + 2/h C + 4/h^2 M in :func:`padded_band` storage (M = diag(m))."""
@@ -121,7 +110,7 @@ def effective_stiffness(Kb: np.ndarray, Cb: np.ndarray, m: np.ndarray, h: float,
         out[0, P + i] += 4.0 / h ** 2 * m[i]
 
 
-@_jit
+@njit_cached
 def _run(m: np.ndarray, Cb: np.ndarray, Kb: np.ndarray, L_dt: np.ndarray, dt: float,
          h: np.ndarray, f_end: tuple, f_start: tuple, f_grid: tuple, node_grid: np.ndarray,
          node_event: np.ndarray, Y: np.ndarray, V: np.ndarray, A: np.ndarray, EY: np.ndarray,

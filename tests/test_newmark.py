@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from floatroad_runtime import newmark
+from floatroad_runtime.jit import njit_cached
 from floatroad_runtime.loads import LoadEvaluator
 from floatroad_runtime.simulate import simulate
 from floatroad_runtime.traffic import DESIGN_CAR, Traffic
@@ -70,4 +71,4 @@ def test_jit_falls_back_without_a_writable_cache(monkeypatch):
 
     with pytest.raises(RuntimeError, match="no locator available"):
         numba.njit(cache=True)(twice)
-    assert newmark._jit(twice)(21) == 42
+    assert njit_cached(twice)(21) == 42
