@@ -13,31 +13,29 @@ from floatroad_runtime.jit import njit_cached
 
 
 @njit_cached
-def _advance(pole_r, pole_c, u_r, u_c, out):   # pragma: no cover - compiled
-    n_steps, n_r, n_c = u_r.shape[0], pole_r.size, pole_c.size
+def _advance(pole_r, pole_c, u, out):   # pragma: no cover - compiled
+    n_steps, n_r, n_c = u.shape[0], pole_r.size, pole_c.size
     z_r = np.zeros(n_r)
     z_c = np.zeros(n_c, dtype=np.complex128)
     for k in range(n_steps):
         for j in range(n_r):
-            z_r[j] = pole_r[j] * z_r[j] + u_r[k, j]
+            z_r[j] = pole_r[j] * z_r[j] + u[k, j]
             out[k + 1, j] = z_r[j]
         for j in range(n_c):
-            z_c[j] = pole_c[j] * z_c[j] + u_c[k, j]
+            z_c[j] = pole_c[j] * z_c[j] + complex(u[k, n_r + j], u[k, n_r + n_c + j])
             out[k + 1, n_r + j] = z_c[j].real
             out[k + 1, n_r + n_c + j] = z_c[j].imag
 
 
-def modal_recurrence(pole_r: np.ndarray, pole_c: np.ndarray, u_r: np.ndarray,
-                     u_c: np.ndarray) -> np.ndarray:
-    """Modal coordinates from rest on the grid, (n_steps + 1, n_r + 2 n_c) real:
+def modal_recurrence(pole_r: np.ndarray, pole_c: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """Modal coordinates from rest on the grid, (n_steps + 1, n_r + 2 n_c) real, laid out as
     [real modes | Re complex modes | Im complex modes].
 
     pole_r (n_r,), pole_c (n_c,) : p = e^{lambda dt} of the real and the complex modes.
-    u_r (n_steps, n_r), u_c (n_steps, n_c) : the load increments u_k of each step.
+    u (n_steps, n_r + 2 n_c) : the load increments u_k of each step, in the same layout.
     """
-    out = np.zeros((u_r.shape[0] + 1, pole_r.size + 2 * pole_c.size))
+    out = np.zeros((u.shape[0] + 1, u.shape[1]))
     _advance(np.ascontiguousarray(pole_r, dtype=float),
-             np.ascontiguousarray(pole_c, dtype=complex),
-             np.ascontiguousarray(u_r, dtype=float), np.ascontiguousarray(u_c, dtype=complex),
+             np.ascontiguousarray(pole_c, dtype=complex), np.ascontiguousarray(u, dtype=float),
              out)
     return out

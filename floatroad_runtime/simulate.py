@@ -113,11 +113,18 @@ def _snap(events: np.ndarray, t: np.ndarray) -> np.ndarray:
     return np.unique(events[(events > 0) & (events < t[-1])])
 
 
+#: below this many DOFs the products with C and K are done dense (2x faster at N = 20)
+DENSE_PRODUCT_DOFS = 200
+
+
 def _accelerations(model: Model, F: np.ndarray, y: np.ndarray, v: np.ndarray,
                    xr: np.ndarray | None = None) -> np.ndarray:
     """a = M^-1 (F - C v - K y) for rows of F, y, v (eq 9.11); with radiation
     a = M_inf^-1 (F - (C + D_r) v - K y - C_r x_r)."""
-    rhs = F - (model.C @ v.T).T - (model.K @ y.T).T
+    if model.n_dofs <= DENSE_PRODUCT_DOFS:   # one BLAS product beats the sparse one here
+        rhs = F - v @ model.C.toarray().T - y @ model.K.toarray().T
+    else:
+        rhs = F - (model.C @ v.T).T - (model.K @ y.T).T
     rad = model.radiation
     if rad is None:
         # M is diagonal for every schematization (no inertia coupling, III.68)
@@ -187,7 +194,8 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
             X, EX, stats = integrate_idas(model, loads, t, events, settings or IdasSettings())
         y, v, xr = X[:, :n], X[:, n:2 * n], X[:, 2 * n:]
         ey, ev, ex_r = EX[:, :n], EX[:, n:2 * n], EX[:, 2 * n:]
-        a = _accelerations(model, S @ loads.basis, y, v, xr)
+        with threadpool_limits(limits=1, user_api="blas"):   # tall-thin products, as above
+            a = _accelerations(model, S @ loads.basis, y, v, xr)
     am, ap = _event_accelerations(model, loads, events, ey, ev, ex_r)
     return SimulationResult(model, traffic, method, t, y, v, a, events, ey, ev, am, ap,
                             thesis_literal, stats)
@@ -242,12 +250,14 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     # (overdamped) modes stay in real arithmetic
     real = lam.imag == 0
     E = loads.basis
-    G = np.vstack([E @ B0, E @ B1])                        # (4N, modes)
-    SS = sps.hstack([S[:-1], S[1:]]).tocsr()               # (nt-1, 4N)
-    Gr = np.hstack([G[:, real].real, G[:, ~real].real, G[:, ~real].imag])
-    UU = SS @ Gr
     nr, nc = int(real.sum()), int((~real).sum())
-    Ur, Uc = UU[:, :nr], UU[:, nr:nr + nc] + 1j * UU[:, nr + nc:]
+
+    def real_layout(c: np.ndarray) -> np.ndarray:   # [real modes | Re complex | Im complex]
+        return np.hstack([c[:, real].real, c[:, ~real].real, c[:, ~real].imag])
+
+    m = nr + 2 * nc
+    SG = S @ np.hstack([real_layout(E @ B0), real_layout(E @ B1)])       # (nt, 2 m)
+    UU = SG[:-1, :m] + SG[1:, m:]                                         # (nt - 1, m)
     # steps touching an event
     ev_step = np.searchsorted(t, events, side="right") - 1
     dirty = np.unique(np.concatenate([ev_step, ev_step - (np.isin(events, t))]))
@@ -264,14 +274,12 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         q1, q2 = _phi(lam[None, :] * h[:, None], h[:, None])
         piece_contrib = q1 * (F0 @ W.T) + q2 * (pslope @ W.T)
         carried = piece_contrib * np.exp(lam[None, :] * (t[pk + 1] - pb)[:, None])
-        Ur[dirty] = 0.0
-        Uc[dirty] = 0.0
-        np.add.at(Ur, pk, carried[:, real].real)
-        np.add.at(Uc, pk, carried[:, ~real])
+        UU[dirty] = 0.0
+        np.add.at(UU, pk, real_layout(carried))
     # the uniform-grid recurrence z_{k+1} = e^{lam dt} z_k + U_k (numba, imported on use);
     # Z = [real modes | Re complex | Im complex]: one GEMM to physical coordinates
     from floatroad_runtime.modal_recursion import modal_recurrence
-    Z = modal_recurrence(pole[real].real, pole[~real], Ur, Uc)
+    Z = modal_recurrence(pole[real].real, pole[~real], UU)
     Vw = V * weight
     Vc = Vw[:, ~real]
     X = Z @ np.hstack([Vw[:, real].real, Vc.real, -Vc.imag]).T
