@@ -44,3 +44,29 @@ def test_far_apart_pontoons_decouple_and_interact_by_cylindrical_waves():
         z12 = -omega**2 * pair.added_mass[0, 0, 2] + 1j * omega * pair.damping[0, 0, 2]
         scaled.append(abs(z12) * np.sqrt(4.5 + gap))
     assert scaled[1] == pytest.approx(scaled[0], rel=0.05)
+
+
+def test_fore_aft_symmetry_gives_the_coefficients_of_the_plain_mesh():
+    """Nested (y and fore-aft) symmetry vs y only, same mesh: equal to round-off. One Green
+    function instance for both: Capytaine's finite-depth Prony fit is randomised per instance
+    (~1e-4 relative scatter between instances), so two instances would not agree to 1e-10."""
+    import capytaine as cpt
+
+    from floatroad_runtime.hydro.bem.kinematics import bem_dof_names
+    from floatroad_runtime.hydro.bem.mesh import build_body
+    from floatroad_runtime.hydro.bem.solve import _matrices
+
+    geometry = RoadGeometry((4.5, 5.5, 4.5), 5.4, 0.164, 1.6)
+    names = bem_dof_names(geometry.n_pontoons)
+    green = cpt.Delhommeau()
+    out = []
+    for fore_aft in (False, True):
+        body = build_body(geometry, MeshSettings(0.6), fore_aft=fore_aft)
+        problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=2.5, water_depth=1.6)
+                    for d in names]
+        with np.errstate(divide="ignore"):
+            results = cpt.BEMSolver(method="direct", green_function=green).solve_all(
+                problems, progress_bar=False)
+        out.append(_matrices(results, names))
+    for plain, nested in zip(*out, strict=True):
+        np.testing.assert_allclose(nested, plain, rtol=0, atol=1e-10 * np.abs(plain).max())

@@ -90,3 +90,41 @@ def test_map_matches_capytaine_dof_motion():
             centres[:, 0] <= geometry.x_start[i] + LENGTHS[i] + 1e-9)
         expected[on] = -_model_deflection_down(y, geometry, i, centres[on, 0])
     np.testing.assert_allclose(motion[:, 2], expected, atol=1e-12)
+
+
+def test_fore_aft_symmetry_is_detected_only_for_mirror_image_meshes():
+    from floatroad_runtime.hydro.bem.mesh import MeshSettings, fore_aft_symmetric
+
+    assert fore_aft_symmetric(RoadGeometry((4.5, 5.5, 5.5, 4.5), 5.4, 0.164, 1.6))
+    assert not fore_aft_symmetric(RoadGeometry(LENGTHS, 5.4, 0.164, 1.6))
+    # odd N: the middle pontoon needs an even number of panels along x
+    three = RoadGeometry((4.5, 5.5, 4.5), 5.4, 0.164, 1.6)
+    assert fore_aft_symmetric(three, MeshSettings(0.35))      # 16 panels on 5.5 m
+    assert not fore_aft_symmetric(three, MeshSettings(0.45))  # 13 panels
+
+
+@pytest.mark.bem
+@pytest.mark.parametrize("gap", [0.0, 0.3])
+def test_fore_aft_mesh_is_the_same_mesh_with_the_same_dofs(gap):
+    """Nested symmetry: same faces (in the frame shifted by mesh_x_shift), same DOF motion."""
+    pytest.importorskip("capytaine")
+    from floatroad_runtime.hydro.bem.kinematics import bem_dof_names
+    from floatroad_runtime.hydro.bem.mesh import MeshSettings, build_body, mesh_x_shift
+
+    geometry = RoadGeometry((4.5, 5.5, 4.0, 5.5, 4.5), 5.4, 0.164, 1.6, gap=gap)
+    settings = MeshSettings(0.5)
+    plain = build_body(geometry, settings, fore_aft=False)
+    nested = build_body(geometry, settings)
+    assert type(nested.mesh.half).__name__ == "ReflectionSymmetricMesh"
+    shift = mesh_x_shift(geometry, settings)
+    assert shift == pytest.approx(0.5 * geometry.total_length)
+
+    def keyed(body, dx):
+        centres = body.mesh.faces_centers + [dx, 0.0, 0.0]
+        order = np.lexsort(np.round(centres, 9).T)
+        motion = np.stack([body.dofs[n].evaluate_motion(body.mesh)
+                           for n in bem_dof_names(geometry.n_pontoons)])
+        return centres[order], motion[:, order], body.mesh.faces_normals[order]
+
+    for a, b in zip(keyed(plain, 0.0), keyed(nested, shift), strict=True):
+        np.testing.assert_allclose(b, a, atol=1e-12)

@@ -1,7 +1,11 @@
 """Capytaine body of the pontoon chain: one hull, per-pontoon heave and pitch DOFs, lid.
 
 The hull is meshed as a single :class:`capytaine.FloatingBody` that is symmetric about the
-vertical plane y = 0 along the road (Capytaine then solves two half-size systems). Each pontoon's
+vertical plane y = 0 along the road (Capytaine then solves two half-size systems) and, when the
+road reads the same backwards (the thesis-final road does), also about its mid-length: nested
+``ReflectionSymmetricMesh`` es, four quarter-size systems, in a frame centred on the mid-length
+(:func:`mesh_x_shift`). Faces are assigned to pontoons by position, so the DOFs do not depend on
+Capytaine's face order. Each pontoon's
 faces carry its own heave (z, upward) and pitch (about +y through its centre at z = 0) DOF, so
 one radiation solve per DOF gives the full coupled 2N x 2N matrices. A lid at z = 0 inside
 every pontoon removes the irregular frequencies (for a 4.5 x 5.4 x 0.164 m box the first one is
@@ -68,30 +72,114 @@ def _join(pieces) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(vertices), np.concatenate(faces)
 
 
-def _pontoon_half(geometry: RoadGeometry, i: int, settings: MeshSettings):
-    """Hull and lid pieces of pontoon i on the half y <= 0."""
-    length, half_b, d = geometry.lengths[i], 0.5 * geometry.width, geometry.draft
-    x0 = geometry.x_start[i]
-    h = settings.panel_size
-    nx = max(1, int(np.ceil(length / h - 1e-9)))
-    ny = max(1, int(np.ceil(half_b / h - 1e-9)))
-    nz = max(1, int(np.ceil(d / h - 1e-9)))
+def _divisions(edge: float, h: float) -> int:
+    return max(1, int(np.ceil(edge / h - 1e-9)))
+
+
+def _box_half(x0: float, length: float, nx: int, geometry: RoadGeometry, settings: MeshSettings,
+              left_wall: bool, right_wall: bool):
+    """Hull and lid pieces of the box x0 <= x <= x0 + length on the half y <= 0."""
+    half_b, d, h = 0.5 * geometry.width, geometry.draft, settings.panel_size
+    ny, nz = _divisions(half_b, h), _divisions(d, h)
     ex, ey, ez = np.array([length, 0, 0]), np.array([0, half_b, 0]), np.array([0, 0, d])
     hull = [
         _grid((x0, -half_b, -d), ex, ey, nx, ny, (0, 0, -1)),      # bottom
         _grid((x0, -half_b, -d), ex, ez, nx, nz, (0, -1, 0)),      # long side y = -B/2
     ]
-    n = geometry.n_pontoons
-    if i == 0 or geometry.gap > 0.0:
+    if left_wall:
         hull.append(_grid((x0, -half_b, -d), ey, ez, ny, nz, (-1, 0, 0)))
-    if i == n - 1 or geometry.gap > 0.0:
+    if right_wall:
         hull.append(_grid((x0 + length, -half_b, -d), ey, ez, ny, nz, (1, 0, 0)))
     lid = _grid((x0, -half_b, 0.0), ex, ey, nx, ny, (0, 0, -1))
     return hull, lid
 
 
-def build_body(geometry: RoadGeometry, settings: MeshSettings | None = None):
+def fore_aft_symmetric(geometry: RoadGeometry, settings: MeshSettings | None = None) -> bool:
+    """Whether the mesh of the road is symmetric about its mid-length (x -> -x).
+
+    True when the pontoon lengths read the same backwards and, for an odd number of pontoons,
+    the middle pontoon has an even number of panels along x (so that no panel straddles the
+    mid-plane; the mesh is then identical to the one built without this symmetry).
+    """
+    settings = settings or MeshSettings()
+    lengths = np.asarray(geometry.lengths)
+    if not np.allclose(lengths, lengths[::-1], rtol=0.0, atol=1e-9):
+        return False
+    n = geometry.n_pontoons
+    return n % 2 == 0 or _divisions(lengths[n // 2], settings.panel_size) % 2 == 0
+
+
+def _half_pieces(geometry: RoadGeometry, settings: MeshSettings, fore_aft: bool):
+    """Hull and lid pieces on y <= 0 (and x <= mid-length if ``fore_aft``), geometry frame."""
+    n, gap, h = geometry.n_pontoons, geometry.gap, settings.panel_size
+    hull, lid = [], []
+    for i in range(n // 2 if fore_aft else n):
+        length = geometry.lengths[i]
+        pieces, top = _box_half(geometry.x_start[i], length, _divisions(length, h), geometry,
+                                settings, i == 0 or gap > 0.0, i == n - 1 or gap > 0.0)
+        hull += pieces
+        lid.append(top)
+    if fore_aft and n % 2 == 1:  # the left half of the middle pontoon
+        m = n // 2
+        length = geometry.lengths[m]
+        pieces, top = _box_half(geometry.x_start[m], 0.5 * length, _divisions(length, h) // 2,
+                                geometry, settings, m == 0 or gap > 0.0, False)
+        hull += pieces
+        lid.append(top)
+    return hull, lid
+
+
+def _symmetric_mesh(pieces, shift: float, fore_aft: bool, name: str):
+    import capytaine as cpt
+    from capytaine.meshes.symmetric_meshes import ReflectionSymmetricMesh
+
+    v, f = _join(pieces)
+    v = v - np.array([shift, 0.0, 0.0])
+    mesh = cpt.Mesh(v, f, name=f"{name}_part", auto_clean=False, auto_check=False)
+    if fore_aft:
+        mesh = ReflectionSymmetricMesh(mesh, plane="xOz", name=f"{name}_half")
+        return ReflectionSymmetricMesh(mesh, plane="yOz", name=name)
+    return ReflectionSymmetricMesh(mesh, plane="xOz", name=name)
+
+
+def _face_owner(mesh, geometry: RoadGeometry, shift: float) -> np.ndarray:
+    """Pontoon of each face of the merged mesh: the one containing a point just inside it."""
+    inside = mesh.faces_centers[:, 0] + shift - 1e-6 * mesh.faces_normals[:, 0]
+    edges = geometry.x_start + np.asarray(geometry.lengths)
+    owner = np.searchsorted(edges, inside)
+    ok = (owner < geometry.n_pontoons) & (inside >= geometry.x_start[np.minimum(
+        owner, geometry.n_pontoons - 1)])
+    if not np.all(ok):
+        raise RuntimeError("BEM mesh: a face lies outside every pontoon")
+    return owner
+
+
+def mesh_x_shift(geometry: RoadGeometry, settings: MeshSettings | None = None,
+                 fore_aft: bool | None = None) -> float:
+    """x of the geometry frame at the origin of the body's frame, m.
+
+    Capytaine's fore-aft symmetry plane is x = 0, so a fore-aft symmetric body is built in a frame
+    centred on the road's mid-length (body x = geometry x - shift); otherwise shift = 0.
+    """
+    if fore_aft is None:
+        fore_aft = fore_aft_symmetric(geometry, settings)
+    return 0.5 * geometry.total_length if fore_aft else 0.0
+
+
+def build_body(geometry: RoadGeometry, settings: MeshSettings | None = None, *,
+               fore_aft: bool | None = None):
     """Capytaine body of the whole road with DOFs ``p<i>__Heave`` and ``p<i>__Pitch``.
+
+    Parameters
+    ----------
+    geometry : RoadGeometry
+    settings : MeshSettings, optional
+    fore_aft : bool, optional
+        Use the symmetry about the road's mid-length as well as y = 0 (four quarter-size blocks
+        instead of two halves; same mesh, same coefficients to round-off). Default: whenever
+        :func:`fore_aft_symmetric`. The body's frame is then shifted along x by
+        :func:`mesh_x_shift` (radiation coefficients do not depend on it; phases of excitation
+        forces do).
 
     Returns
     -------
@@ -100,36 +188,29 @@ def build_body(geometry: RoadGeometry, settings: MeshSettings | None = None):
     """
     import capytaine as cpt
     from capytaine.bodies.dofs import DofOnSubmesh, RotationDof, TranslationDof
-    from capytaine.meshes.symmetric_meshes import ReflectionSymmetricMesh
 
     settings = settings or MeshSettings()
-    hull_pieces, lid_pieces, owner = [], [], []
-    for i in range(geometry.n_pontoons):
-        hull, lid = _pontoon_half(geometry, i, settings)
-        hull_pieces += hull
-        lid_pieces.append(lid)
-        owner += [np.full(f.shape[0], i) for _, f in hull]
-    v, f = _join(hull_pieces)
-    half = cpt.Mesh(v, f, name="road_half_hull", auto_clean=False, auto_check=False)
-    hull_mesh = ReflectionSymmetricMesh(half, plane="xOz", name="road_hull")
-    owner_half = np.concatenate(owner)
-    owner_full = np.concatenate([owner_half, owner_half])  # faces: half, then its mirror image
-    lid_mesh = None
-    if settings.lid:
-        lv, lf = _join(lid_pieces)
-        lid_mesh = ReflectionSymmetricMesh(
-            cpt.Mesh(lv, lf, name="road_half_lid", auto_clean=False, auto_check=False),
-            plane="xOz", name="road_lid")
+    symmetric = fore_aft_symmetric(geometry, settings)
+    if fore_aft is None:
+        fore_aft = symmetric
+    elif fore_aft and not symmetric:
+        raise ValueError("fore_aft=True needs a road whose mesh is symmetric about mid-length")
+    shift = mesh_x_shift(geometry, settings, fore_aft)
+    hull_pieces, lid_pieces = _half_pieces(geometry, settings, fore_aft)
+    hull_mesh = _symmetric_mesh(hull_pieces, shift, fore_aft, "road_hull")
+    lid_mesh = _symmetric_mesh(lid_pieces, shift, fore_aft, "road_lid") if settings.lid else None
+    owner = _face_owner(hull_mesh, geometry, shift)
     dofs = {}
     names = bem_dof_names(geometry.n_pontoons)
     for i, xc in enumerate(geometry.x_centre):
-        mask = owner_full == i
+        mask = owner == i
         dofs[names[2 * i]] = DofOnSubmesh(TranslationDof(direction=(0.0, 0.0, 1.0)), mask)
         dofs[names[2 * i + 1]] = DofOnSubmesh(
-            RotationDof(rotation_center=(float(xc), 0.0, 0.0), direction=(0.0, 1.0, 0.0)), mask)
+            RotationDof(rotation_center=(float(xc - shift), 0.0, 0.0), direction=(0.0, 1.0, 0.0)),
+            mask)
     body = cpt.FloatingBody(mesh=hull_mesh, lid_mesh=lid_mesh, dofs=dofs, name="road")
-    LOG.debug("BEM mesh: %d hull panels, %d lid panels", hull_mesh.nb_faces,
-              0 if lid_mesh is None else lid_mesh.nb_faces)
+    LOG.debug("BEM mesh: %d hull panels, %d lid panels, symmetry %s", hull_mesh.nb_faces,
+              0 if lid_mesh is None else lid_mesh.nb_faces, "y, x" if fore_aft else "y")
     return body
 
 

@@ -145,7 +145,7 @@ def excitation_sweep(geometry: RoadGeometry, omegas, headings, settings: MeshSet
     from capytaine.bem.airy_waves import froude_krylov_force
 
     settings = settings or MeshSettings()
-    body = build_body(geometry, settings)
+    body = build_body(geometry, settings, fore_aft=False)  # geometry frame: phases refer to x = 0
     solver = cpt.BEMSolver(method="direct")
     names = bem_dof_names(geometry.n_pontoons)
     out = np.empty((len(omegas), len(headings), len(names)), dtype=complex)
