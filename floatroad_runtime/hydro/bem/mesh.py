@@ -39,14 +39,31 @@ class MeshSettings:
         on this very shallow hull (draft 0.164 m) a lid meshed as coarsely as the hull spoils
         the coefficients above ~3 rad/s (docs/bem.md); sweeps stay below the first irregular
         frequency instead (:func:`first_irregular_frequency`).
+    panel_size_y : float, m, optional
+        Target edge length across the road (y) if different from ``panel_size`` (which then
+        applies along x and z). None (default): square panels.
     """
 
     panel_size: float = 0.35
     lid: bool = False
+    panel_size_y: float | None = None
 
     def __post_init__(self) -> None:
         if not self.panel_size > 0.0:
             raise ValueError(f"panel_size must be positive, got {self.panel_size}")
+        if self.panel_size_y is not None and not self.panel_size_y > 0.0:
+            raise ValueError(f"panel_size_y must be positive, got {self.panel_size_y}")
+
+    @property
+    def size_y(self) -> float:
+        return self.panel_size if self.panel_size_y is None else self.panel_size_y
+
+    def key(self) -> dict:
+        """Cache-key entries; ``panel_size_y`` only when set (square-panel keys unchanged)."""
+        out = {"panel_size": self.panel_size, "lid": self.lid}
+        if self.panel_size_y is not None:
+            out["panel_size_y"] = self.panel_size_y
+        return out
 
 
 def _grid(origin, edge_u, edge_v, nu: int, nv: int, normal) -> tuple[np.ndarray, np.ndarray]:
@@ -80,7 +97,7 @@ def _box_half(x0: float, length: float, nx: int, geometry: RoadGeometry, setting
               left_wall: bool, right_wall: bool):
     """Hull and lid pieces of the box x0 <= x <= x0 + length on the half y <= 0."""
     half_b, d, h = 0.5 * geometry.width, geometry.draft, settings.panel_size
-    ny, nz = _divisions(half_b, h), _divisions(d, h)
+    ny, nz = _divisions(half_b, settings.size_y), _divisions(d, h)
     ex, ey, ez = np.array([length, 0, 0]), np.array([0, half_b, 0]), np.array([0, 0, d])
     hull = [
         _grid((x0, -half_b, -d), ex, ey, nx, ny, (0, 0, -1)),      # bottom

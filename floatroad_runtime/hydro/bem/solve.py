@@ -9,7 +9,10 @@ without the ``bem`` extra.
 from __future__ import annotations
 
 import logging
+import multiprocessing
+import os
 import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -56,7 +59,7 @@ class RadiationSweep:
 def _description(geometry: RoadGeometry, settings: MeshSettings, rho: float, g: float) -> dict:
     import capytaine
 
-    return {"geometry": geometry.key(), "panel_size": settings.panel_size, "lid": settings.lid,
+    return {"geometry": geometry.key(), **settings.key(),
             "rho": rho, "g": g, "method": "direct", "capytaine": capytaine.__version__}
 
 
@@ -68,9 +71,57 @@ def _matrices(results, dofs: list[str]) -> tuple[np.ndarray, np.ndarray]:
     return a, b
 
 
+def _solve_frequency(body, solver, geometry: RoadGeometry, omega: float, rho: float, g: float,
+                     names: list[str]) -> tuple[np.ndarray, np.ndarray]:
+    """All radiation problems at one frequency: Capytaine builds S and D once and LU-factorises
+    D once (its engine caches both for the same mesh and frequency), then one solve per DOF."""
+    import capytaine as cpt
+
+    problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=float(omega),
+                                     water_depth=geometry.depth, rho=rho, g=g) for d in names]
+    with np.errstate(divide="ignore"):  # Capytaine's irregular-frequency estimate, no lid
+        results = solver.solve_all(problems, progress_bar=False)
+    a, b = _matrices(results, names)
+    if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
+        raise RuntimeError(f"Capytaine failed at omega = {omega} rad/s (see its warnings); "
+                           "nothing was cached for this frequency")
+    return a, b
+
+
+_WORKER: dict = {}
+
+
+def _worker_init(geometry: RoadGeometry, settings: MeshSettings, rho: float, g: float,
+                 threads: int) -> None:
+    """Set up a worker process: its own body and solver, ``threads`` OpenMP/BLAS threads."""
+    import capytaine as cpt
+    from threadpoolctl import threadpool_limits
+
+    solver = cpt.BEMSolver(method="direct")  # loads the Fortran core and its OpenMP runtime
+    threadpool_limits(limits=threads)
+    _WORKER.update(body=build_body(geometry, settings), solver=solver, geometry=geometry,
+                   rho=rho, g=g, names=bem_dof_names(geometry.n_pontoons))
+
+
+def _worker_solve(omega: float) -> tuple[np.ndarray, np.ndarray]:
+    w = _WORKER
+    return _solve_frequency(w["body"], w["solver"], w["geometry"], omega, w["rho"], w["g"],
+                            w["names"])
+
+
+def default_jobs() -> int:
+    """``$FLOATROAD_BEM_JOBS`` or the number of CPUs."""
+    env = os.environ.get("FLOATROAD_BEM_JOBS")
+    return max(1, int(env)) if env else (os.cpu_count() or 1)
+
+
+#: Below this many panels a frequency solves in about a second and one process is faster.
+PARALLEL_MIN_PANELS = 1500
+
+
 def radiation_sweep(geometry: RoadGeometry, omegas, settings: MeshSettings | None = None, *,
                     rho: float = 1000.0, g: float = 9.81, cache_dir=_UNSET,
-                    progress: bool = True) -> RadiationSweep:
+                    progress: bool = True, n_jobs: int | None = None) -> RadiationSweep:
     """Solve the radiation problems of every pontoon's heave and pitch at each frequency.
 
     Parameters
@@ -85,6 +136,12 @@ def radiation_sweep(geometry: RoadGeometry, omegas, settings: MeshSettings | Non
         Cache root (default :func:`default_cache_dir`); None disables the cache.
     progress : bool
         Show a tqdm bar over frequencies.
+    n_jobs : int, optional
+        Worker processes, one frequency each at a time, each with ``cpus // n_jobs`` threads.
+        Default :func:`default_jobs` for meshes of at least :data:`PARALLEL_MIN_PANELS` panels,
+        else 1 (solve in this process with all threads). Frequencies are independent, so the
+        result does not depend on it; on a shared machine separate single-threaded processes
+        are also much less sensitive to other jobs than OpenMP threads.
     """
     import capytaine as cpt
 
@@ -98,37 +155,51 @@ def radiation_sweep(geometry: RoadGeometry, omegas, settings: MeshSettings | Non
     n = len(names)
     a = np.empty((omegas.size, n, n))
     b = np.empty((omegas.size, n, n))
-    body = None
-    solver = None
-    n_solved = 0
     t0 = time.perf_counter()
-    for k, omega in enumerate(tqdm(omegas, desc="BEM radiation", unit="omega",
-                                   disable=not progress)):
+    bar = tqdm(total=omegas.size, desc="BEM radiation", unit="omega", disable=not progress)
+    todo = []
+    for k, omega in enumerate(omegas):
         hit = cache.load(omega, "radiation")
-        if hit is not None:
+        if hit is None:
+            todo.append(k)
+        else:
             a[k], b[k] = hit["added_mass"], hit["damping"]
-            continue
-        if body is None:
-            body = build_body(geometry, settings)
-            solver = cpt.BEMSolver(method="direct")
-        problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=float(omega),
-                                         water_depth=geometry.depth, rho=rho, g=g)
-                    for d in names]
-        with np.errstate(divide="ignore"):  # Capytaine's irregular-frequency estimate, no lid
-            results = solver.solve_all(problems, progress_bar=False)
-        a[k], b[k] = _matrices(results, names)
-        if not (np.all(np.isfinite(a[k])) and np.all(np.isfinite(b[k]))):
-            raise RuntimeError(f"Capytaine failed at omega = {omega} rad/s (see its warnings); "
-                               "nothing was cached for this frequency")
-        cache.store(omega, "radiation", added_mass=a[k], damping=b[k])
-        n_solved += 1
-    seconds = time.perf_counter() - t0
+            bar.update()
     panels = 0
-    if body is not None:
+    jobs = 1
+    if todo:
+        body = build_body(geometry, settings)
         panels = body.mesh.nb_faces + (0 if body.lid_mesh is None else body.lid_mesh.nb_faces)
-    LOG.info("BEM sweep: %d frequencies (%d solved) in %.1f s, cache %s", omegas.size, n_solved,
-             seconds, cache.key)
-    return RadiationSweep(omegas, a, b, names, n_solved, seconds, panels,
+        if n_jobs is None:
+            n_jobs = default_jobs() if panels >= PARALLEL_MIN_PANELS else 1
+        jobs = max(1, min(int(n_jobs), len(todo)))
+    try:
+        if jobs == 1:
+            solver = cpt.BEMSolver(method="direct") if todo else None
+            for k in todo:
+                a[k], b[k] = _solve_frequency(body, solver, geometry, omegas[k], rho, g, names)
+                cache.store(omegas[k], "radiation", added_mass=a[k], damping=b[k])
+                bar.update()
+        else:
+            threads = max(1, (os.cpu_count() or 1) // jobs)
+            pool = ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn"),
+                                       initializer=_worker_init,
+                                       initargs=(geometry, settings, rho, g, threads))
+            try:
+                futures = {pool.submit(_worker_solve, float(omegas[k])): k for k in todo}
+                for future in as_completed(futures):
+                    k = futures[future]
+                    a[k], b[k] = future.result()
+                    cache.store(omegas[k], "radiation", added_mass=a[k], damping=b[k])
+                    bar.update()
+            finally:
+                pool.shutdown(wait=True, cancel_futures=True)
+    finally:
+        bar.close()
+    seconds = time.perf_counter() - t0
+    LOG.info("BEM sweep: %d frequencies (%d solved, %d process(es)) in %.1f s, cache %s",
+             omegas.size, len(todo), jobs, seconds, cache.key)
+    return RadiationSweep(omegas, a, b, names, len(todo), seconds, panels,
                           {"cache_key": cache.key, **cache.description})
 
 
