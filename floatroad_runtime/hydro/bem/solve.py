@@ -44,6 +44,10 @@ class RadiationSweep:
         Wall time of the sweep.
     panels : int
         Hull plus lid panels of the mesh.
+    solve_seconds : (K,) ndarray
+        Wall time of each frequency's solve in its process (NaN where it came from the cache).
+    n_jobs : int
+        Processes that solved the frequencies.
     """
 
     omegas: np.ndarray
@@ -54,6 +58,8 @@ class RadiationSweep:
     seconds: float = 0.0
     panels: int = 0
     meta: dict = field(default_factory=dict)
+    solve_seconds: np.ndarray | None = None
+    n_jobs: int = 1
 
 
 def _description(geometry: RoadGeometry, settings: MeshSettings, rho: float, g: float) -> dict:
@@ -72,11 +78,12 @@ def _matrices(results, dofs: list[str]) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _solve_frequency(body, solver, geometry: RoadGeometry, omega: float, rho: float, g: float,
-                     names: list[str]) -> tuple[np.ndarray, np.ndarray]:
+                     names: list[str]) -> tuple[np.ndarray, np.ndarray, float]:
     """All radiation problems at one frequency: Capytaine builds S and D once and LU-factorises
     D once (its engine caches both for the same mesh and frequency), then one solve per DOF."""
     import capytaine as cpt
 
+    t0 = time.perf_counter()
     problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=float(omega),
                                      water_depth=geometry.depth, rho=rho, g=g) for d in names]
     with np.errstate(divide="ignore"):  # Capytaine's irregular-frequency estimate, no lid
@@ -85,7 +92,7 @@ def _solve_frequency(body, solver, geometry: RoadGeometry, omega: float, rho: fl
     if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
         raise RuntimeError(f"Capytaine failed at omega = {omega} rad/s (see its warnings); "
                            "nothing was cached for this frequency")
-    return a, b
+    return a, b, time.perf_counter() - t0
 
 
 _WORKER: dict = {}
@@ -103,7 +110,7 @@ def _worker_init(geometry: RoadGeometry, settings: MeshSettings, rho: float, g: 
                    rho=rho, g=g, names=bem_dof_names(geometry.n_pontoons))
 
 
-def _worker_solve(omega: float) -> tuple[np.ndarray, np.ndarray]:
+def _worker_solve(omega: float) -> tuple[np.ndarray, np.ndarray, float]:
     w = _WORKER
     return _solve_frequency(w["body"], w["solver"], w["geometry"], omega, w["rho"], w["g"],
                             w["names"])
@@ -155,6 +162,7 @@ def radiation_sweep(geometry: RoadGeometry, omegas, settings: MeshSettings | Non
     n = len(names)
     a = np.empty((omegas.size, n, n))
     b = np.empty((omegas.size, n, n))
+    solve_seconds = np.full(omegas.size, np.nan)
     t0 = time.perf_counter()
     bar = tqdm(total=omegas.size, desc="BEM radiation", unit="omega", disable=not progress)
     todo = []
@@ -177,7 +185,8 @@ def radiation_sweep(geometry: RoadGeometry, omegas, settings: MeshSettings | Non
         if jobs == 1:
             solver = cpt.BEMSolver(method="direct") if todo else None
             for k in todo:
-                a[k], b[k] = _solve_frequency(body, solver, geometry, omegas[k], rho, g, names)
+                a[k], b[k], solve_seconds[k] = _solve_frequency(body, solver, geometry,
+                                                                omegas[k], rho, g, names)
                 cache.store(omegas[k], "radiation", added_mass=a[k], damping=b[k])
                 bar.update()
         else:
@@ -189,7 +198,7 @@ def radiation_sweep(geometry: RoadGeometry, omegas, settings: MeshSettings | Non
                 futures = {pool.submit(_worker_solve, float(omegas[k])): k for k in todo}
                 for future in as_completed(futures):
                     k = futures[future]
-                    a[k], b[k] = future.result()
+                    a[k], b[k], solve_seconds[k] = future.result()
                     cache.store(omegas[k], "radiation", added_mass=a[k], damping=b[k])
                     bar.update()
             finally:
@@ -200,7 +209,7 @@ def radiation_sweep(geometry: RoadGeometry, omegas, settings: MeshSettings | Non
     LOG.info("BEM sweep: %d frequencies (%d solved, %d process(es)) in %.1f s, cache %s",
              omegas.size, len(todo), jobs, seconds, cache.key)
     return RadiationSweep(omegas, a, b, names, len(todo), seconds, panels,
-                          {"cache_key": cache.key, **cache.description})
+                          {"cache_key": cache.key, **cache.description}, solve_seconds, jobs)
 
 
 def excitation_sweep(geometry: RoadGeometry, omegas, headings, settings: MeshSettings | None = None,
