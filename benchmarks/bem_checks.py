@@ -4,9 +4,10 @@ Usage::
 
     PYTHONPATH=. python benchmarks/bem_checks.py SECTION [SECTION ...] [--cache-dir DIR]
 
-Sections: ``convergence``, ``haskind``, ``strip``, ``coupling``, ``fit``. ``coupling`` and ``fit``
-use the thesis-final sweep of ``benchmarks/bench_bem.py`` (pass the same ``--cache-dir`` so they
-read it instead of solving again). Each section writes ``benchmarks/results/bem_<section>.json``.
+Sections: ``convergence``, ``convergence_y``, ``haskind``, ``strip``, ``coupling``, ``fit``.
+``coupling`` and ``fit`` use the thesis-final sweep of ``benchmarks/bench_bem.py`` (pass the
+same ``--cache-dir`` so they read it instead of solving again). Each section writes
+``benchmarks/results/bem_<section>.json``.
 """
 
 from __future__ import annotations
@@ -70,6 +71,34 @@ def convergence(args) -> None:
             rows[h]["b_change"] = rows[h]["b_diag"] / ref["b_diag"] - 1
         out[label] = {str(h): v for h, v in rows.items()}
     _json("convergence", out)
+
+
+def convergence_y(args) -> None:
+    """3 pontoons: coarser panels across the road only, against square 0.25 m panels."""
+    omegas = np.array([1.5, 2.5, 3.5, 5.0])
+    lengths = (4.5, 5.5, 4.5)
+    geometry = RoadGeometry(lengths, P["width"], DRAFT, P["depth"])
+    t = kinematic_map(lengths)
+    cases = {"0.25": MeshSettings(0.25), "0.35": MeshSettings(0.35),
+             "0.35/y0.45": MeshSettings(0.35, panel_size_y=0.45),
+             "0.35/y0.7": MeshSettings(0.35, panel_size_y=0.7),
+             "0.25/y0.7": MeshSettings(0.25, panel_size_y=0.7),
+             "0.35/y1.35": MeshSettings(0.35, panel_size_y=1.35)}
+    rows = {}
+    for label, settings in cases.items():
+        s = radiation_sweep(geometry, omegas, settings, cache_dir=None, progress=False)
+        rows[label] = {"panels": s.panels,
+                       "a": np.diagonal(reduce_matrix(s.added_mass, t), axis1=1, axis2=2),
+                       "b": np.diagonal(reduce_matrix(s.damping, t), axis1=1, axis2=2)}
+    ref = rows["0.25"]
+    out = {"omegas": omegas, "reference": "0.25"}
+    for label, r in rows.items():
+        out[label] = {"panels": r["panels"],
+                      "a_change_pct": 100 * np.abs(r["a"] / ref["a"] - 1).max(axis=1),
+                      "b_change_pct": 100 * np.abs(r["b"] / ref["b"] - 1).max(axis=1)}
+        LOG.info("%s: %d panels, A %s, B %s", label, r["panels"], out[label]["a_change_pct"],
+                 out[label]["b_change_pct"])
+    _json("convergence_y", out)
 
 
 def haskind(args) -> None:
@@ -154,7 +183,8 @@ def fit(args) -> None:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("sections", nargs="+",
-                        choices=["convergence", "haskind", "strip", "coupling", "fit"])
+                        choices=["convergence", "convergence_y", "haskind", "strip", "coupling",
+                                 "fit"])
     parser.add_argument("--panel", type=float, default=MeshSettings().panel_size)
     parser.add_argument("--cache-dir", type=Path, default=None)
     parser.add_argument("--max-order", type=int, default=FitSettings().max_order)

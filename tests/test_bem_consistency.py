@@ -70,3 +70,24 @@ def test_fore_aft_symmetry_gives_the_coefficients_of_the_plain_mesh():
         out.append(_matrices(results, names))
     for plain, nested in zip(*out, strict=True):
         np.testing.assert_allclose(nested, plain, rtol=0, atol=1e-10 * np.abs(plain).max())
+
+
+def test_parallel_sweep_equals_serial_sweep_and_fills_the_cache(tmp_path):
+    """Worker processes (spawned, one thread each) give the in-process result. Deep water: its
+    Green function is deterministic (no Prony fit), so the two agree to round-off."""
+    geometry = RoadGeometry((4.5, 5.5, 4.5), 5.4, 0.164, np.inf)
+    omegas = [1.0, 2.0, 3.0]
+    serial = radiation_sweep(geometry, omegas, MeshSettings(0.6), cache_dir=None,
+                             progress=False, n_jobs=1)
+    parallel = radiation_sweep(geometry, omegas, MeshSettings(0.6), cache_dir=tmp_path,
+                               progress=False, n_jobs=2)
+    assert (serial.n_jobs, parallel.n_jobs, parallel.n_solved) == (1, 2, 3)
+    assert np.all(np.isfinite(parallel.solve_seconds))
+    for key in ("added_mass", "damping"):
+        ref = getattr(serial, key)
+        np.testing.assert_allclose(getattr(parallel, key), ref, rtol=0,
+                                   atol=1e-10 * np.abs(ref).max())
+    warm = radiation_sweep(geometry, omegas, MeshSettings(0.6), cache_dir=tmp_path,
+                           progress=False, n_jobs=2)
+    assert warm.n_solved == 0 and np.all(np.isnan(warm.solve_seconds))
+    np.testing.assert_array_equal(warm.damping, parallel.damping)

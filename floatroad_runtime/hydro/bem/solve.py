@@ -146,9 +146,10 @@ def radiation_sweep(geometry: RoadGeometry, omegas, settings: MeshSettings | Non
     n_jobs : int, optional
         Worker processes, one frequency each at a time, each with ``cpus // n_jobs`` threads.
         Default :func:`default_jobs` for meshes of at least :data:`PARALLEL_MIN_PANELS` panels,
-        else 1 (solve in this process with all threads). Frequencies are independent, so the
-        result does not depend on it; on a shared machine separate single-threaded processes
-        are also much less sensitive to other jobs than OpenMP threads.
+        else 1 (solve in this process with all threads; also inside a daemonic process, which
+        may not start any). Frequencies are independent, so the result does not depend on it;
+        on a shared machine separate single-threaded processes are also much less sensitive to
+        other jobs than OpenMP threads.
     """
     import capytaine as cpt
 
@@ -181,6 +182,9 @@ def radiation_sweep(geometry: RoadGeometry, omegas, settings: MeshSettings | Non
         if n_jobs is None:
             n_jobs = default_jobs() if panels >= PARALLEL_MIN_PANELS else 1
         jobs = max(1, min(int(n_jobs), len(todo)))
+        if jobs > 1 and multiprocessing.current_process().daemon:
+            LOG.info("BEM sweep in a daemonic process (e.g. a dask worker): no worker processes")
+            jobs = 1
     try:
         if jobs == 1:
             solver = cpt.BEMSolver(method="direct") if todo else None
