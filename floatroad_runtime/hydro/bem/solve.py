@@ -27,6 +27,12 @@ LOG = logging.getLogger(__name__)
 
 _UNSET = object()
 
+#: Largest |amplitude| of an accepted Prony fit: sane fits stay <= ~1.1, degenerate ones (few
+#: exponentials cancelling each other) reach 12-26 (docs/bem.md, Reproducibility)
+MAX_PRONY_AMPLITUDE = 5.0
+#: Draws of the Prony fit before giving up at one frequency
+PRONY_DRAWS = 16
+
 
 @dataclass
 class RadiationSweep:
@@ -66,7 +72,8 @@ def _description(geometry: RoadGeometry, settings: MeshSettings, rho: float, g: 
     import capytaine
 
     return {"geometry": geometry.key(), **settings.key(),
-            "rho": rho, "g": g, "method": "direct", "capytaine": capytaine.__version__}
+            "rho": rho, "g": g, "method": "direct", "capytaine": capytaine.__version__,
+            "prony": f"seeded, |a| <= {MAX_PRONY_AMPLITUDE}"}
 
 
 def _matrices(results, dofs: list[str]) -> tuple[np.ndarray, np.ndarray]:
@@ -75,6 +82,34 @@ def _matrices(results, dofs: list[str]) -> tuple[np.ndarray, np.ndarray]:
     a = np.array([[by_dof[j].added_mass[i] for j in dofs] for i in dofs], dtype=float)
     b = np.array([[by_dof[j].radiation_damping[i] for j in dofs] for i in dofs], dtype=float)
     return a, b
+
+
+def checked_prony_fit(green_function, kh: float) -> int:
+    """Fix the finite-depth Green function's Prony fit for k H before a solve; return the draws.
+
+    Capytaine 3 fits a sum of exponentials on randomly jittered points
+    (``capytaine.tools.prony_decomposition.RNG``, unseeded) and caches the fit per Green
+    function and k H. Here the generator is seeded from k H and the draw number, so a frequency
+    always gets the same fit in any process, and a degenerate fit (an amplitude above
+    :data:`MAX_PRONY_AMPLITUDE`) is redrawn; the solve then reuses the cached, accepted fit.
+    """
+    from capytaine.tools import prony_decomposition
+
+    fit_of = type(green_function).find_best_exponential_decomposition
+    for draw in range(1, PRONY_DRAWS + 1):
+        prony_decomposition.RNG = np.random.default_rng([draw, round(kh * 1e9)])
+        fit_of.cache_clear()
+        _, amplitudes = green_function.find_best_exponential_decomposition(kh)
+        if np.abs(amplitudes).max() <= MAX_PRONY_AMPLITUDE:
+            return draw
+    raise RuntimeError(f"no sane Prony fit of the finite-depth Green function at k H = {kh:.6g} "
+                       f"in {PRONY_DRAWS} draws (amplitudes above {MAX_PRONY_AMPLITUDE})")
+
+
+def _fix_prony(solver, problem) -> None:
+    if np.isfinite(problem.water_depth):   # k H exactly as Delhommeau.evaluate forms it
+        checked_prony_fit(solver.engine.green_function,
+                          float(problem.wavenumber) * problem.water_depth)
 
 
 def _solve_frequency(body, solver, geometry: RoadGeometry, omega: float, rho: float, g: float,
@@ -86,6 +121,7 @@ def _solve_frequency(body, solver, geometry: RoadGeometry, omega: float, rho: fl
     t0 = time.perf_counter()
     problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=float(omega),
                                      water_depth=geometry.depth, rho=rho, g=g) for d in names]
+    _fix_prony(solver, problems[0])
     with np.errstate(divide="ignore"):  # Capytaine's irregular-frequency estimate, no lid
         results = solver.solve_all(problems, progress_bar=False)
     a, b = _matrices(results, names)
@@ -237,6 +273,7 @@ def excitation_sweep(geometry: RoadGeometry, omegas, headings, settings: MeshSet
         problems = [cpt.DiffractionProblem(body=body, wave_direction=float(beta),
                                            omega=float(omega), water_depth=geometry.depth,
                                            rho=rho, g=g) for beta in headings]
+        _fix_prony(solver, problems[0])
         with np.errstate(divide="ignore"):
             results = solver.solve_all(problems, progress_bar=False)
         for m, result in enumerate(results):
