@@ -13,29 +13,32 @@ from floatroad_runtime.jit import njit_cached
 
 
 @njit_cached
-def _advance(pole_r, pole_c, u, out):   # pragma: no cover - compiled
+def _advance(pole_r, pole_c, u, z_r, z_c, out):   # pragma: no cover - compiled
     n_steps, n_r, n_c = u.shape[0], pole_r.size, pole_c.size
-    z_r = np.zeros(n_r)
-    z_c = np.zeros(n_c, dtype=np.complex128)
     for k in range(n_steps):
         for j in range(n_r):
             z_r[j] = pole_r[j] * z_r[j] + u[k, j]
-            out[k + 1, j] = z_r[j]
+            out[k, j] = z_r[j]
         for j in range(n_c):
             z_c[j] = pole_c[j] * z_c[j] + complex(u[k, n_r + j], u[k, n_r + n_c + j])
-            out[k + 1, n_r + j] = z_c[j].real
-            out[k + 1, n_r + n_c + j] = z_c[j].imag
+            out[k, n_r + j] = z_c[j].real
+            out[k, n_r + n_c + j] = z_c[j].imag
 
 
-def modal_recurrence(pole_r: np.ndarray, pole_c: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """Modal coordinates from rest on the grid, (n_steps + 1, n_r + 2 n_c) real, laid out as
-    [real modes | Re complex modes | Im complex modes].
+class ModalRecurrence:
+    """z_{k+1} = p z_k + u_k for all modes from rest, advanced chunk by chunk. Rows (real
+    modes, then complex ones) are laid out as [real | Re complex | Im complex]."""
 
-    pole_r (n_r,), pole_c (n_c,) : p = e^{lambda dt} of the real and the complex modes.
-    u (n_steps, n_r + 2 n_c) : the load increments u_k of each step, in the same layout.
-    """
-    out = np.zeros((u.shape[0] + 1, u.shape[1]))
-    _advance(np.ascontiguousarray(pole_r, dtype=float),
-             np.ascontiguousarray(pole_c, dtype=complex), np.ascontiguousarray(u, dtype=float),
-             out)
-    return out
+    def __init__(self, pole_r: np.ndarray, pole_c: np.ndarray) -> None:
+        """pole_r (n_r,), pole_c (n_c,): p = e^{lambda dt} of the real and the complex modes."""
+        self.pole_r = np.ascontiguousarray(pole_r, dtype=float)
+        self.pole_c = np.ascontiguousarray(pole_c, dtype=complex)
+        self.z_r = np.zeros(self.pole_r.size)
+        self.z_c = np.zeros(self.pole_c.size, dtype=complex)
+
+    def advance(self, u: np.ndarray) -> np.ndarray:
+        """Modal coordinates after each of the steps with increments u (n_steps, n_r + 2 n_c)."""
+        out = np.empty(u.shape)
+        _advance(self.pole_r, self.pole_c, np.ascontiguousarray(u, dtype=float), self.z_r,
+                 self.z_c, out)
+        return out

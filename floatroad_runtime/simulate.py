@@ -186,7 +186,7 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
             # the modal products are tall and thin (steps x modes): one BLAS thread is 2-3x
             # faster than two on a machine with any other load (docs/performance.md)
             with threadpool_limits(limits=1, user_api="blas"):
-                X, EX, stats = _exact(model, loads, t, events, S)
+                X, EX, stats, a = _exact(model, loads, t, events, S)
         elif method == "scipy":
             X, EX, stats = _scipy(model, loads, t, events, settings or ScipySettings())
         else:
@@ -194,8 +194,9 @@ def simulate(model: Model, traffic: Traffic, t_end: float | None = None, dt: flo
             X, EX, stats = integrate_idas(model, loads, t, events, settings or IdasSettings())
         y, v, xr = X[:, :n], X[:, n:2 * n], X[:, 2 * n:]
         ey, ev, ex_r = EX[:, :n], EX[:, n:2 * n], EX[:, 2 * n:]
-        with threadpool_limits(limits=1, user_api="blas"):   # tall-thin products, as above
-            a = _accelerations(model, S @ loads.basis, y, v, xr)
+        if method != "exact":
+            with threadpool_limits(limits=1, user_api="blas"):   # tall-thin products, as above
+                a = _accelerations(model, S @ loads.basis, y, v, xr)
     am, ap = _event_accelerations(model, loads, events, ey, ev, ex_r)
     return SimulationResult(model, traffic, method, t, y, v, a, events, ey, ev, am, ap,
                             thesis_literal, stats)
@@ -234,6 +235,11 @@ def modal_basis(model: Model) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
     return lam[keep], V[:, keep], W_full[keep], weight[keep]
 
 
+#: steps per chunk of the ``exact`` method's streamed recurrence and output product (a few MB of
+#: temporaries that the allocator reuses, instead of full-length arrays touched once)
+EXACT_CHUNK_STEPS = 4096
+
+
 def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray,
            S: sps.csr_matrix):
     """Modal first-order hold. A grid step without an event inside or at its ends is "clean":
@@ -255,40 +261,61 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     def real_layout(c: np.ndarray) -> np.ndarray:   # [real modes | Re complex | Im complex]
         return np.hstack([c[:, real].real, c[:, ~real].real, c[:, ~real].imag])
 
-    m = nr + 2 * nc
-    SG = S @ np.hstack([real_layout(E @ B0), real_layout(E @ B1)])       # (nt, 2 m)
-    UU = SG[:-1, :m] + SG[1:, m:]                                         # (nt - 1, m)
     # steps touching an event
     ev_step = np.searchsorted(t, events, side="right") - 1
     dirty = np.unique(np.concatenate([ev_step, ev_step - (np.isin(events, t))]))
     dirty = dirty[(dirty >= 0) & (dirty < t.size - 1)]
-    knots_per_step = [np.concatenate(([t[k]], events[ev_step == k], [t[k + 1]])) for k in dirty]
-    pieces = [(k, a, b) for k, kn in zip(dirty, knots_per_step, strict=True)
-              for a, b in zip(kn[:-1], kn[1:], strict=True) if b > a]
+    # pieces: consecutive knots (step ends and events) within each dirty step, in time order
+    step = np.concatenate([dirty, dirty, ev_step[np.isin(ev_step, dirty)]])
+    knot = np.concatenate([t[dirty], t[dirty + 1], events[np.isin(ev_step, dirty)]])
+    order = np.lexsort((knot, step))
+    step, knot = step[order], knot[order]
+    is_piece = (step[1:] == step[:-1]) & (knot[1:] > knot[:-1])
     piece_contrib = np.zeros((0, lam.size), dtype=complex)
-    pk = pb = np.zeros(0)
-    if pieces:
-        pk, pa, pb = (np.array(v) for v in zip(*pieces, strict=True))
+    carried = np.zeros((0, nr + 2 * nc))
+    pk, pb = np.zeros(0, dtype=int), np.zeros(0)
+    if is_piece.any():
+        pk, pa, pb = step[:-1][is_piece], knot[:-1][is_piece], knot[1:][is_piece]
         h = pb - pa
         F0, pslope = loads.linear_pieces(pa, pb)
         q1, q2 = _phi(lam[None, :] * h[:, None], h[:, None])
         piece_contrib = q1 * (F0 @ W.T) + q2 * (pslope @ W.T)
-        carried = piece_contrib * np.exp(lam[None, :] * (t[pk + 1] - pb)[:, None])
-        UU[dirty] = 0.0
-        np.add.at(UU, pk, real_layout(carried))
-    # the uniform-grid recurrence z_{k+1} = e^{lam dt} z_k + U_k (numba, imported on use);
-    # Z = [real modes | Re complex | Im complex]: one GEMM to physical coordinates
-    from floatroad_runtime.modal_recursion import modal_recurrence
-    Z = modal_recurrence(pole[real].real, pole[~real], UU)
+        carried = real_layout(piece_contrib * np.exp(lam[None, :] * (t[pk + 1] - pb)[:, None]))
+    # the uniform-grid recurrence z_{k+1} = e^{lam dt} z_k + U_k (numba, imported on use) and
+    # one GEMM to physical coordinates, streamed in chunks of steps: only X is full-length
+    from floatroad_runtime.modal_recursion import ModalRecurrence
+    m = nr + 2 * nc
+    G01 = np.hstack([real_layout(E @ B0), real_layout(E @ B1)])
+    # outputs: the states x = V z and the accelerations a = (V Lambda z)_v + M^-1 F (eq 9.11
+    # in modal form: x' = A x + B F), in one product from the real layout
+    n = model.n_dofs
     Vw = V * weight
-    Vc = Vw[:, ~real]
-    X = Z @ np.hstack([Vw[:, real].real, Vc.real, -Vc.imag]).T
+    VA = np.vstack([Vw, (Vw * lam)[n:2 * n]])
+    to_out = np.hstack([VA[:, real].real, VA[:, ~real].real, -VA[:, ~real].imag]).T
+    ns = V.shape[0]
+    X = np.empty((t.size, ns + n))
+    X[0, :ns] = 0.0
+    X[0, ns:] = 0.0
+    k_ev = np.clip(ev_step, 0, t.size - 2)          # grid point before each event
+    Z_ev = np.zeros((k_ev.size, nr + 2 * nc))
+    recurrence = ModalRecurrence(pole[real].real, pole[~real])
+    for start in range(0, t.size - 1, EXACT_CHUNK_STEPS):
+        stop = min(start + EXACT_CHUNK_STEPS, t.size - 1)
+        SG = S[start:stop + 1] @ G01
+        U = SG[:-1, :m] + SG[1:, m:]                            # steps start .. stop - 1
+        U[dirty[(dirty >= start) & (dirty < stop)] - start] = 0.0
+        sel = (pk >= start) & (pk < stop)
+        np.add.at(U, pk[sel] - start, carried[sel])
+        Z = recurrence.advance(U)                                # grid points start+1 .. stop
+        np.matmul(Z, to_out, out=X[start + 1:stop + 1])
+        here = (k_ev > start) & (k_ev <= stop)
+        Z_ev[here] = Z[k_ev[here] - start - 1]
     # states at the events: from the preceding grid point through the pieces up to the event
     EX = np.zeros((events.size, V.shape[0]))
     if events.size:
-        k = np.clip(ev_step, 0, t.size - 2)
+        k = k_ev
         Zk = np.zeros((k.size, lam.size), dtype=complex)
-        Zk[:, real], Zk[:, ~real] = Z[k, :nr], Z[k, nr:nr + nc] + 1j * Z[k, nr + nc:]
+        Zk[:, real], Zk[:, ~real] = Z_ev[:, :nr], Z_ev[:, nr:nr + nc] + 1j * Z_ev[:, nr + nc:]
         ez = Zk * np.exp(lam[None, :] * (events - t[k])[:, None])
         # pieces are in time order: those of event e's step up to the event are pk[lo:hi]
         lo = np.searchsorted(pk, k, side="left")
@@ -297,8 +324,10 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         pi = lo[ei] + np.arange(ei.size) - np.repeat(np.cumsum(hi - lo) - (hi - lo), hi - lo)
         np.add.at(ez, ei, piece_contrib[pi] * np.exp(lam[None, :] * (events[ei] - pb[pi])[:, None]))
         EX = ez.real @ Vw.real.T - ez.imag @ Vw.imag.T
+    # the load term of the accelerations (right-hand limits at events on the grid, as S)
+    X[:, ns:] += S @ (E @ np.linalg.inv(model.mass_with_radiation()).T)
     stats = {"modes": int(lam.size), "split_steps": int(dirty.size)}
-    return X, EX, stats
+    return X[:, :ns], EX, stats, X[:, ns:]
 
 
 # -- scipy reference ---------------------------------------------------------------------------
