@@ -11,7 +11,12 @@ import pytest
 
 pytest.importorskip("capytaine")
 
-from floatroad_runtime.hydro.bem.model import bem_model, bem_set, per_pontoon_coefficients
+from floatroad_runtime.hydro.bem.model import (
+    bem_model,
+    bem_set,
+    damping_definiteness,
+    per_pontoon_coefficients,
+)
 from floatroad_runtime.hydro.bem.radiation_fit import FitSettings, passivity_margin, r_squared
 
 pytestmark = pytest.mark.bem
@@ -38,6 +43,17 @@ def test_damping_symmetric_and_positive_semidefinite_at_every_frequency(model):
             assert np.abs(bk - bk.T).max() <= 0.01 * scale, model.sweep.omegas[k]
             assert np.linalg.eigvalsh(0.5 * (bk + bk.T)).min() >= -1e-3 * scale, \
                 model.sweep.omegas[k]
+
+
+def test_definiteness_measure_flags_indefinite_damping(model):
+    """The dataset carries min eig B / max |B| per frequency; it is >= 0 for a PSD B and
+    negative once a direction radiates negative energy."""
+    ratio = model.coefficients.damping_min_eig_ratio.values
+    np.testing.assert_allclose(ratio, damping_definiteness(model.coefficients.damping.values))
+    assert ratio.min() >= -1e-3
+    b = model.coefficients.damping.values[:1].copy()
+    b[0] -= 0.1 * np.abs(b[0]).max() * np.eye(b.shape[1])
+    assert damping_definiteness(b)[0] < -0.05
 
 
 def test_added_mass_symmetric(model):

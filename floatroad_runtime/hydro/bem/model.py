@@ -119,14 +119,37 @@ def _sweep(geometry: RoadGeometry, water_density: float, g: float, options: dict
                            progress=bool(options.get("progress", True)))
 
 
+#: B(omega) counts as indefinite where its smallest eigenvalue is below -this x max |B(omega)|
+INDEFINITE_DAMPING_TOL = 1e-3
+
+
+def damping_definiteness(damping: np.ndarray) -> np.ndarray:
+    """Smallest eigenvalue of the symmetric part of each B(omega), over max |B(omega)|, (K,).
+    Radiation damping is positive semi-definite (energy radiated >= 0); a clearly negative
+    value marks a frequency where the BEM is not to be trusted (mesh, irregular frequency)."""
+    sym = 0.5 * (damping + np.swapaxes(damping, 1, 2))
+    return np.linalg.eigvalsh(sym)[:, 0] / np.abs(damping).max(axis=(1, 2))
+
+
 def reduce_sweep(sweep: RadiationSweep, geometry: RoadGeometry) -> xr.Dataset:
-    """A(omega), B(omega) in model DOFs as a Dataset (dims omega, influenced_dof, radiating_dof)."""
+    """A(omega), B(omega) in model DOFs as a Dataset (dims omega, influenced_dof, radiating_dof);
+    warns at frequencies where B is indefinite (:func:`damping_definiteness`)."""
     t = kinematic_map(geometry.lengths)
     names = dof_names(geometry.n_pontoons)
     dims = ("omega", "influenced_dof", "radiating_dof")
+    damping = reduce_matrix(sweep.damping, t)
+    definiteness = damping_definiteness(damping)
+    bad = definiteness < -INDEFINITE_DAMPING_TOL
+    if bad.any():
+        LOG.warning("BEM damping is indefinite at %s rad/s (smallest eigenvalue %s of max |B|): "
+                    "refine the mesh or stop the sweep below these frequencies",
+                    ", ".join(f"{w:g}" for w in sweep.omegas[bad]),
+                    ", ".join(f"{r:+.3f}" for r in definiteness[bad]))
     ds = xr.Dataset(
         {"added_mass": (dims, reduce_matrix(sweep.added_mass, t), {"units": UNITS_A}),
-         "damping": (dims, reduce_matrix(sweep.damping, t), {"units": UNITS_B})},
+         "damping": (dims, damping, {"units": UNITS_B}),
+         "damping_min_eig_ratio": ("omega", definiteness,
+                                   {"units": "1", "long_name": "min eig B / max |B|"})},
         coords={"omega": ("omega", sweep.omegas, {"units": "rad/s"}),
                 "influenced_dof": names, "radiating_dof": names},
     )
