@@ -2,7 +2,7 @@
 
 Every mode j advances as z_{k+1} = p_j z_k + u_{k,j} with p_j = e^{lambda_j dt} (first-order hold,
 docs/theory.md). One pass over the steps updates all modes (contiguous rows), 30-50x faster than
-one ``scipy.signal.lfilter`` per mode.
+one ``scipy.signal.lfilter`` per mode; the state is carried from chunk to chunk.
 """
 
 from __future__ import annotations

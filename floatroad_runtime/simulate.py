@@ -9,8 +9,8 @@ across an event.
 
 ``exact``
     modal first-order hold: A = V diag(lambda) V^-1; on every interval between grid points and
-    events the modal coordinates advance in closed form; the uniform-grid recurrence runs as a
-    linear filter per mode. Exact to round-off for this piecewise-linear load.
+    events the modal coordinates advance in closed form; the uniform-grid recurrence runs for all
+    modes in one compiled pass. Exact to round-off for this piecewise-linear load.
 ``scipy``
     ``scipy.integrate.solve_ivp`` (Radau or BDF) from event to event: an independent reference.
 ``idas``
