@@ -110,3 +110,71 @@ def test_saved_dataset_round_trip(tmp_path, model):
         assert ds.A_r.shape[0] == ds.attrs["radiation_order"]
         np.testing.assert_allclose(ds.C_r.values, model.radiation.c_r)
     assert (tmp_path / "bem_diagonal.png").stat().st_size > 0
+
+
+def _free_decay(rad, j: int, inertia: float, stiffness: float, dt: float = 0.01):
+    """theta(t) of one DOF released from 1e-3 at rest with the Cummins memory of the fit,
+    (I + A_inf) theta'' + k theta + C_r x = 0, x' = A_r x + B_r theta'; returns (omega_d, zeta)
+    from the first six peaks (period from their spacing, log decrement from their heights)."""
+    from scipy.linalg import expm
+    from scipy.signal import find_peaks
+
+    a_r = np.asarray(rad.a_r)
+    nx = a_r.shape[0]
+    m_inf = inertia + np.asarray(rad.a_inf)[j, j]
+    A = np.zeros((2 + nx, 2 + nx))
+    A[0, 1] = 1.0
+    A[1, 0] = -stiffness / m_inf
+    A[1, 2:] = -np.asarray(rad.c_r)[j] / m_inf
+    A[2:, 1], A[2:, 2:] = np.asarray(rad.b_r)[:, j], a_r
+    step, x = expm(A * dt), np.zeros(2 + nx)
+    x[0] = 1e-3
+    theta = np.empty(4000)
+    for i in range(theta.size):
+        theta[i] = x[0]
+        x = step @ x
+    peaks = find_peaks(theta)[0][:6]
+    y0, y1, y2 = theta[peaks - 1], theta[peaks], theta[peaks + 1]
+    shift = 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2)           # parabolic refinement
+    t_peak, a_peak = dt * (peaks + shift), y1 - 0.25 * (y0 - y2) * shift
+    delta = -np.polyfit(np.arange(peaks.size), np.log(a_peak), 1)[0]
+    return 2 * np.pi / np.mean(np.diff(t_peak)), delta / np.hypot(2 * np.pi, delta), A
+
+
+def _root(inertia, stiffness, added_mass, damping, omega0):
+    """Damped root s of (I + a(omega)) s^2 + b(omega) s + k = 0 with omega = Im s (iterated)."""
+    w = omega0
+    for _ in range(100):
+        r = np.roots([inertia + added_mass(w), damping(w), stiffness])
+        s = r[np.argmax(r.imag)]
+        if abs(s.imag - w) < 1e-12 * w:
+            break
+        w = s.imag
+    return s.imag, -s.real / abs(s)
+
+
+def test_free_decay_matches_the_bem_predicted_damping(model):
+    """Pitch of the middle pontoon alone on its hydrostatic spring (I = m (L^2 + h^2)/12,
+    k = rho g B L^3/12) with the fitted memory. The time-domain free decay has the frequency and
+    damping of the state matrix's eigenvalue (1 %, 5 %: the other, faster decaying roots still
+    tint the first peaks), and those of the root of (I + A(omega)) s^2 + B(omega) s + k = 0 with
+    the BEM's own coefficients (PCHIP in omega, omega = Im s) to the fit's accuracy: 5 % in
+    frequency, 15 % in damping ratio (single diagonal entries of the fitted B err by up to
+    ~10-20 % of their peak; measured 2.3 % and 6.3 %)."""
+    from scipy.interpolate import PchipInterpolator
+
+    L, B, h = ROAD["lengths"][1], ROAD["width"], ROAD["height"]
+    inertia = ROAD["density"] * h * B * L * (L**2 + h**2) / 12
+    stiffness = 1000.0 * 9.81 * B * L**3 / 12
+    ds, rad = model.coefficients, model.radiation
+    j = list(ds.influenced_dof.values).index("theta_2")
+    omega_d, zeta, A = _free_decay(rad, j, inertia, stiffness)
+    lam = np.linalg.eigvals(A)
+    lam = lam[np.argmin(np.abs(lam - 1j * omega_d))]
+    np.testing.assert_allclose(omega_d, lam.imag, rtol=0.01)
+    np.testing.assert_allclose(zeta, -lam.real / abs(lam), rtol=0.05)
+    om = ds.omega.values
+    w_bem, z_bem = _root(inertia, stiffness, PchipInterpolator(om, ds.added_mass.values[:, j, j]),
+                         PchipInterpolator(om, ds.damping.values[:, j, j]), omega_d)
+    np.testing.assert_allclose(omega_d, w_bem, rtol=0.05)
+    np.testing.assert_allclose(zeta, z_bem, rtol=0.15)
