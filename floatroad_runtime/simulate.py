@@ -244,7 +244,8 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
            S: sps.csr_matrix):
     """Modal first-order hold. A grid step without an event inside or at its ends is "clean":
     its load is linear between the grid values. Steps touching an event are split at the events
-    and each piece is integrated on its own; all pieces are carried to the step end."""
+    and each piece is integrated on its own; all pieces are carried to the step end.
+    Returns the states on the grid, the states at the events, stats and the accelerations."""
     lam, V, W, weight = modal_basis(model)
     dt = t[1] - t[0]
     p1, p2 = _phi(lam * dt, dt)
@@ -272,7 +273,8 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     step, knot = step[order], knot[order]
     is_piece = (step[1:] == step[:-1]) & (knot[1:] > knot[:-1])
     piece_contrib = np.zeros((0, lam.size), dtype=complex)
-    carried = np.zeros((0, nr + 2 * nc))
+    m = nr + 2 * nc
+    carried = np.zeros((0, m))
     pk, pb = np.zeros(0, dtype=int), np.zeros(0)
     if is_piece.any():
         pk, pa, pb = step[:-1][is_piece], knot[:-1][is_piece], knot[1:][is_piece]
@@ -284,7 +286,6 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     # the uniform-grid recurrence z_{k+1} = e^{lam dt} z_k + U_k (numba, imported on use) and
     # one GEMM to physical coordinates, streamed in chunks of steps: only X is full-length
     from floatroad_runtime.modal_recursion import ModalRecurrence
-    m = nr + 2 * nc
     G01 = np.hstack([real_layout(E @ B0), real_layout(E @ B1)])
     # outputs: the states x = V z and the accelerations a = (V Lambda z)_v + M^-1 F (eq 9.11
     # in modal form: x' = A x + B F), in one product from the real layout
@@ -294,10 +295,9 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     to_out = np.hstack([VA[:, real].real, VA[:, ~real].real, -VA[:, ~real].imag]).T
     ns = V.shape[0]
     X = np.empty((t.size, ns + n))
-    X[0, :ns] = 0.0
-    X[0, ns:] = 0.0
+    X[0] = 0.0
     k_ev = np.clip(ev_step, 0, t.size - 2)          # grid point before each event
-    Z_ev = np.zeros((k_ev.size, nr + 2 * nc))
+    Z_ev = np.zeros((k_ev.size, m))
     recurrence = ModalRecurrence(pole[real].real, pole[~real])
     for start in range(0, t.size - 1, EXACT_CHUNK_STEPS):
         stop = min(start + EXACT_CHUNK_STEPS, t.size - 1)
