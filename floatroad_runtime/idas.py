@@ -16,32 +16,29 @@ from __future__ import annotations
 
 import casadi as ca
 import numpy as np
-import scipy.sparse as sps
 
 from floatroad_runtime.loads import LoadEvaluator
 from floatroad_runtime.model import Model
+from floatroad_runtime.model_casadi import assemble_road
 
 DEFAULT_OPTIONS = {"calc_ic": True, "linear_solver": "csparse", "max_num_steps": 10**8}
 
 
-def _dm(matrix) -> ca.DM:
-    coo = sps.coo_matrix(matrix)
-    return ca.DM(ca.Sparsity.triplet(*coo.shape, coo.row.tolist(), coo.col.tolist()),
-                 coo.data.tolist())
-
-
 def road_ode(model: Model) -> dict:
-    """The first-order system above as a CasADi ``integrator`` dictionary (x, u, ode)."""
+    """The first-order system above as a CasADi ``integrator`` dictionary (x, u, ode), with M,
+    C, K assembled from the generated CasADi element functions
+    (:func:`floatroad_runtime.model_casadi.assemble_road`)."""
+    M, C, K = (ca.sparsify(ca.evalf(x)) for x in assemble_road(model.road))
     n, nx = model.n_dofs, model.n_radiation_states
     rad = model.radiation
     if rad is None:   # M is diagonal for every schematization (no inertia coupling, III.68)
-        m_inv = _dm(sps.diags(1.0 / model.M.diagonal()))
+        m_inv = ca.diag(1.0 / ca.diag(M))
     else:
-        m_inv = ca.DM(np.linalg.inv(model.mass_with_radiation()))
+        m_inv = ca.DM(np.linalg.inv(np.asarray(M) + np.asarray(rad.a_inf)))
+        C = C + ca.DM(np.asarray(rad.d_r))
     y, v, xr = ca.SX.sym("y", n), ca.SX.sym("v", n), ca.SX.sym("x_r", nx)
     tau, u = ca.SX.sym("tau"), ca.SX.sym("u", 2 * n)
-    force = u[:n] + tau * u[n:] - ca.mtimes(_dm(model.damping_with_radiation()), v) \
-        - ca.mtimes(_dm(model.K), y)
+    force = u[:n] + tau * u[n:] - ca.mtimes(C, v) - ca.mtimes(K, y)
     ode = [v]
     if rad is not None:   # Cummins memory states: x_r' = A_r x_r + B_r v, force C_r x_r
         force -= ca.mtimes(ca.DM(np.asarray(rad.c_r)), xr)
