@@ -25,6 +25,28 @@ def _advance(pole_r, pole_c, u, z_r, z_c, out):   # pragma: no cover - compiled
             out[k, n_r + n_c + j] = z_c[j].imag
 
 
+@njit_cached
+def _increments(indptr, indices, data, g0, g1, start, stop, out):   # pragma: no cover
+    out[:] = 0.0
+    for k in range(start, stop):
+        row = out[k - start]
+        for p in range(indptr[k], indptr[k + 1]):
+            row += data[p] * g0[indices[p]]
+        for p in range(indptr[k + 1], indptr[k + 2]):
+            row += data[p] * g1[indices[p]]
+
+
+def load_increments(weights, g0: np.ndarray, g1: np.ndarray, start: int, stop: int
+                    ) -> np.ndarray:
+    """u_k = S_k G0 + S_{k+1} G1 for the steps k = start .. stop - 1, (stop - start, m): the
+    first-order-hold load increment from the sparse load weights S (CSR, grid x basis) and the
+    basis projected on the modes at both ends of a step."""
+    out = np.empty((stop - start, g0.shape[1]))
+    _increments(weights.indptr, weights.indices, weights.data, np.ascontiguousarray(g0),
+                np.ascontiguousarray(g1), start, stop, out)
+    return out
+
+
 class ModalRecurrence:
     """z_{k+1} = p z_k + u_k for all modes from rest, advanced chunk by chunk. Rows (real
     modes, then complex ones) are laid out as [real | Re complex | Im complex]."""

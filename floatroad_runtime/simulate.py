@@ -285,8 +285,8 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
         carried = real_layout(piece_contrib * np.exp(lam[None, :] * (t[pk + 1] - pb)[:, None]))
     # the uniform-grid recurrence z_{k+1} = e^{lam dt} z_k + U_k (numba, imported on use) and
     # one GEMM to physical coordinates, streamed in chunks of steps: only X is full-length
-    from floatroad_runtime.modal_recursion import ModalRecurrence
-    G01 = np.hstack([real_layout(E @ B0), real_layout(E @ B1)])
+    from floatroad_runtime.modal_recursion import ModalRecurrence, load_increments
+    G0, G1 = real_layout(E @ B0), real_layout(E @ B1)
     # outputs: the states x = V z and the accelerations a = (V Lambda z)_v + M^-1 F (eq 9.11
     # in modal form: x' = A x + B F), in one product from the real layout
     n = model.n_dofs
@@ -301,8 +301,7 @@ def _exact(model: Model, loads: LoadEvaluator, t: np.ndarray, events: np.ndarray
     recurrence = ModalRecurrence(pole[real].real, pole[~real])
     for start in range(0, t.size - 1, EXACT_CHUNK_STEPS):
         stop = min(start + EXACT_CHUNK_STEPS, t.size - 1)
-        SG = S[start:stop + 1] @ G01
-        U = SG[:-1, :m] + SG[1:, m:]                            # steps start .. stop - 1
+        U = load_increments(S, G0, G1, start, stop)              # steps start .. stop - 1
         U[dirty[(dirty >= start) & (dirty < stop)] - start] = 0.0
         sel = (pk >= start) & (pk < stop)
         np.add.at(U, pk[sel] - start, carried[sel])
