@@ -2,9 +2,10 @@
 
 Capytaine 3.0 fits the finite-depth Green function's sum of exponentials on randomly jittered
 points; some draws are degenerate (few exponentials with large cancelling amplitudes). This
-script re-solves every default frequency with a draw whose amplitudes are all below 5 (redrawn
-otherwise) and reports, for each cache folder given, max |X - X_checked| / max |X_checked| for
-X = added mass and damping.
+script re-solves every default frequency with the package's seeded, checked fit
+(:func:`floatroad_runtime.hydro.bem.solve.checked_prony_fit`) and reports, for each cache folder
+given, max |X - X_checked| / max |X_checked| for X = added mass and damping. The caches compared
+are those written before the fit was seeded (their key has no ``prony`` entry).
 
 Usage::
 
@@ -30,8 +31,7 @@ from floatroad_runtime.hydro.bem.geometry import RoadGeometry
 from floatroad_runtime.hydro.bem.mesh import MeshSettings
 from floatroad_runtime.hydro.bem.presets import THESIS_FINAL as P
 from floatroad_runtime.hydro.bem.presets import default_omegas
-
-MAX_AMPLITUDE = 5.0
+from floatroad_runtime.hydro.bem.solve import MAX_PRONY_AMPLITUDE
 
 
 def _geometry() -> RoadGeometry:
@@ -44,7 +44,7 @@ def _checked_solve(omega: float):
 
     from floatroad_runtime.hydro.bem.kinematics import bem_dof_names
     from floatroad_runtime.hydro.bem.mesh import build_body
-    from floatroad_runtime.hydro.bem.solve import _matrices
+    from floatroad_runtime.hydro.bem.solve import _matrices, checked_prony_fit
 
     geometry = _geometry()
     body = build_body(geometry, MeshSettings())
@@ -54,12 +54,8 @@ def _checked_solve(omega: float):
     problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=omega,
                                      water_depth=geometry.depth) for d in names]
     kh = float(problems[0].wavenumber) * problems[0].water_depth  # as Delhommeau.evaluate
-    draws = 1
+    draws = checked_prony_fit(green, kh)
     fit = green.find_best_exponential_decomposition(kh)
-    while np.abs(fit[1]).max() >= MAX_AMPLITUDE and draws < 30:
-        green.find_best_exponential_decomposition.cache_clear()
-        fit = green.find_best_exponential_decomposition(kh)
-        draws += 1
     with np.errstate(divide="ignore"):
         results = cpt.BEMSolver(method="direct", green_function=green).solve_all(
             problems, progress_bar=False)
@@ -77,8 +73,9 @@ def main(argv=None) -> int:
 
     omegas = [float(w) for w in default_omegas()]
     description = _description(_geometry(), MeshSettings(), 1000.0, 9.81)
+    description.pop("prony")   # the unseeded caches under comparison
     caches = {str(root): BemCache(root, description) for root in args.caches}
-    out = {"measure": "max |X - X_checked| / max |X_checked|", "max_amplitude": MAX_AMPLITUDE,
+    out = {"measure": "max |X - X_checked| / max |X_checked|", "max_amplitude": MAX_PRONY_AMPLITUDE,
            "omegas": omegas, "draws": [], "n_exponentials": [],
            **{k: {"added_mass": [], "damping": []} for k in caches}}
     with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
