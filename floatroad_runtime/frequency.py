@@ -104,7 +104,8 @@ class _Bands:
 
 
 def solve(model: Model, omegas: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """y(omega) = H(omega) F for every omega (eq 10.8), by banded LU solves.
+    """y(omega) = H(omega) F for every omega (eq 10.8), by banded LU solves (dense solves of
+    the frequency-dependent S(i omega) for a Cummins road).
 
     Parameters
     ----------
@@ -143,7 +144,8 @@ def solve(model: Model, omegas: np.ndarray, rhs: np.ndarray) -> np.ndarray:
 
 
 def receptance(model: Model, omegas: np.ndarray) -> np.ndarray:
-    """The transfer matrix H(omega) = (K + i omega C - omega^2 M)^-1 (eqs 10.7-10.8).
+    """The transfer matrix H(omega) = (K + i omega C - omega^2 M)^-1 (eqs 10.7-10.8); with
+    frequency-dependent radiation S(i omega) of :mod:`floatroad_runtime.cummins` is inverted.
 
     Returns
     -------

@@ -235,8 +235,8 @@ def modal_basis(model: Model) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
     return lam[keep], V[:, keep], W_full[keep], weight[keep]
 
 
-#: steps per chunk of the ``exact`` method's streamed recurrence and output product (a few MB of
-#: temporaries that the allocator reuses, instead of full-length arrays touched once)
+#: steps per chunk of the ``exact`` method's streamed recurrence and output product: the
+#: temporaries stay a few MB however long the run (measured as fast as full-length arrays)
 EXACT_CHUNK_STEPS = 4096
 
 
