@@ -22,16 +22,22 @@ def _radiation(model: Model):
     return model.radiation
 
 
-def memory_transfer(model: Model, s: complex) -> np.ndarray:
-    """G(s) = C_r (s I - A_r)^-1 B_r + D_r, (n, n)."""
+def memory_transfer(model: Model, s) -> np.ndarray:
+    """G(s) = C_r (s I - A_r)^-1 B_r + D_r: (n, n) for a scalar s, (k, n, n) for k values, from
+    one eigen-decomposition A_r = V diag(p) V^-1 (the fitted A_r has distinct poles)."""
     r = _radiation(model)
-    a_r = np.asarray(r.a_r)
-    return np.asarray(r.c_r) @ np.linalg.solve(s * np.eye(a_r.shape[0]) - a_r,
-                                               np.asarray(r.b_r)) + np.asarray(r.d_r)
+    p, V = np.linalg.eig(np.asarray(r.a_r))
+    cv, vb = np.asarray(r.c_r) @ V, np.linalg.solve(V, np.asarray(r.b_r))
+    s_k = np.atleast_1d(np.asarray(s, dtype=complex))
+    g = (cv[None] / (s_k[:, None] - p[None, :])[:, None, :]) @ vb + np.asarray(r.d_r)
+    return g if np.ndim(s) else g[0]
 
 
-def dynamic_stiffness(model: Model, s: complex) -> np.ndarray:
-    """S(s) = K + s (C + G(s)) + s^2 (M + A_inf); S(i omega) y = F for harmonic loads."""
+def dynamic_stiffness(model: Model, s) -> np.ndarray:
+    """S(s) = K + s (C + G(s)) + s^2 (M + A_inf), (n, n) or (k, n, n) like
+    :func:`memory_transfer`; S(i omega) y = F for harmonic loads."""
     r = _radiation(model)
     M = model.M.toarray() + np.asarray(r.a_inf)
-    return model.K.toarray() + s * (model.C.toarray() + memory_transfer(model, s)) + s**2 * M
+    s_k = np.asarray(s, dtype=complex)[..., None, None]
+    return model.K.toarray() + s_k * (model.C.toarray() + memory_transfer(model, s)) \
+        + s_k**2 * M

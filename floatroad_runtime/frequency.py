@@ -125,7 +125,7 @@ def solve(model: Model, omegas: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     shape = f.shape
     if model.radiation is not None:
         from floatroad_runtime.cummins import dynamic_stiffness
-        out = np.array([np.linalg.solve(dynamic_stiffness(model, 1j * w), f) for w in om])
+        out = np.linalg.solve(dynamic_stiffness(model, 1j * om), f.reshape(model.n_dofs, -1))
         return out.reshape((om.size,) + shape)
     f = np.asfortranarray(f.reshape(model.n_dofs, -1))   # LAPACK layout: no copy per call
     bands = _Bands.of(model)
